@@ -1,0 +1,36 @@
+#include "dustagg/cli/common.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+
+#include "dustagg/io/input_error.hpp"
+#include "dustagg/io/material_file.hpp"
+
+namespace dustagg::cli {
+
+void MaterialChoice::add_to(CLI::App& cmd) {
+  auto* p = cmd.add_option("--preset", preset, "built-in material (ice)");
+  auto* f = cmd.add_option("--file", file, "material TOML file (keys carry units, see docs/materials.md)");
+  p->excludes(f);
+}
+
+Material MaterialChoice::resolve() const {
+  if (!file.empty()) return read_material_file(file);
+  return material_preset(preset);
+}
+
+void require_finite(double x, const std::string& option) {
+  if (!std::isfinite(x)) throw InputError(option, "must be a finite number");
+}
+
+void require_positive(double x, const std::string& option) {
+  require_finite(x, option);
+  if (!(x > 0)) throw InputError(option, "must be positive");
+}
+
+void set_threads(int threads) {
+  if (threads > 0) omp_set_num_threads(threads);
+}
+
+}  // namespace dustagg::cli

@@ -1,0 +1,22 @@
+#pragma once
+// Options shared by subcommands: the material choice, thread count, and number checks.
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "dustagg/physics/material.hpp"
+
+namespace dustagg::cli {
+
+struct MaterialChoice {
+  std::string preset = "ice";
+  std::string file;
+  void add_to(CLI::App& cmd);
+  Material resolve() const;
+};
+
+// Throws InputError naming the option when x is not finite (CLI11 lets "nan" through).
+void require_finite(double x, const std::string& option);
+void require_positive(double x, const std::string& option);
+void set_threads(int threads);
+
+}  // namespace dustagg::cli

@@ -1,0 +1,17 @@
+#pragma once
+// Binary snapshot of the complete engine state (particles, forces at the current level, contacts
+// with their history, box, clock, books), so that a restart continues bit for bit. Streams only:
+// the file handling (atomic rename, provenance) belongs to io/.
+#include <iosfwd>
+
+#include "dustagg/engine/system.hpp"
+
+namespace dustagg {
+
+inline constexpr uint32_t kStateFormatVersion = 1;
+
+void write_state(std::ostream& out, const System& sys);
+// Throws std::runtime_error with a message naming what is wrong (truncated, bad magic, version).
+System read_state(std::istream& in);
+
+}  // namespace dustagg

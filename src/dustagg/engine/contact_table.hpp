@@ -1,0 +1,27 @@
+#pragma once
+// The contact table: every live contact with its full history (PHYSICS.md 2.4-2.7), its periodic
+// image shift and its own cumulative dissipation. Stored per quantity, indexed by contact.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "dustagg/engine/box.hpp"
+#include "dustagg/physics/contact_law.hpp"
+
+namespace dustagg {
+
+struct ContactTable {
+  std::vector<std::array<int32_t, 2>> pair;  // (i, j), i < j not required
+  std::vector<ContactState> state;           // pointers, previous normal, twist angle
+  std::vector<ImageShift> shift;             // r_ij = x_i - x_j - L s_ij
+  std::vector<ChannelEnergy> dissipated;     // cumulative dissipation booked in this contact
+  std::vector<ContactLoad> load;             // force/torques of the latest evaluation
+
+  std::size_t size() const { return pair.size(); }
+  void add(int32_t i, int32_t j, const ContactState& s, const ImageShift& sh = {0, 0, 0}) {
+    pair.push_back({i, j}); state.push_back(s); shift.push_back(sh); dissipated.emplace_back(); load.emplace_back();
+  }
+  void clear() { pair.clear(); state.clear(); shift.clear(); dissipated.clear(); load.clear(); }
+};
+
+}  // namespace dustagg

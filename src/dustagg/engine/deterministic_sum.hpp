@@ -1,0 +1,27 @@
+#pragma once
+// Reductions whose result does not depend on the thread count: fixed blocks summed in parallel,
+// then the block sums added in order.
+#include <cstddef>
+#include <vector>
+
+namespace dustagg {
+
+inline constexpr std::size_t kSumBlock = 2048;
+
+template <class T, class F>
+T deterministic_sum(std::size_t n, F&& term) {
+  const std::size_t nblocks = (n + kSumBlock - 1) / kSumBlock;
+  std::vector<T> partial(nblocks, T{});
+#pragma omp parallel for schedule(static)
+  for (std::size_t b = 0; b < nblocks; ++b) {
+    T acc{};
+    const std::size_t end = (b + 1) * kSumBlock < n ? (b + 1) * kSumBlock : n;
+    for (std::size_t k = b * kSumBlock; k < end; ++k) acc += term(k);
+    partial[b] = acc;
+  }
+  T total{};
+  for (const T& p : partial) total += p;
+  return total;
+}
+
+}  // namespace dustagg

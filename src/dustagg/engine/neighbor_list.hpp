@@ -1,0 +1,43 @@
+#pragma once
+// Half neighbour list (j > i, ascending) from a cell list, with a Verlet skin. It is used only to
+// find new contacts (d < 2 r1): existing contacts live in the contact table and do not depend on
+// it, so rebuilding never loses contact history. The per-i ascending order makes the order in
+// which new contacts are created canonical: independent of when the list was last rebuilt.
+#include <cstdint>
+#include <vector>
+
+#include "dustagg/engine/box.hpp"
+
+namespace dustagg {
+
+class NeighborList {
+ public:
+  void configure(double cutoff, double skin) { cutoff_ = cutoff; skin_ = skin; }
+  double cutoff() const { return cutoff_; }
+  double skin() const { return skin_; }
+
+  // True when a particle may have moved (or the periodic cell shrunk) enough that a pair now
+  // closer than the cutoff could be missing.
+  bool needs_rebuild(const std::vector<Vec3>& x, const Box& box) const;
+  void build(const std::vector<Vec3>& x, const Box& box);
+  void invalidate() { valid_ = false; }
+
+  std::size_t begin(std::size_t i) const { return start_[i]; }
+  std::size_t end(std::size_t i) const { return start_[i + 1]; }
+  int32_t neighbor(std::size_t k) const { return index_[k]; }
+  std::size_t pair_count() const { return index_.size(); }
+  long builds() const { return builds_; }
+
+ private:
+  void build_brute_force(const std::vector<Vec3>& x, const Box& box);
+  double cutoff_ = 0, skin_ = 0;
+  bool valid_ = false;
+  long builds_ = 0;
+  std::vector<Vec3> x_ref_;
+  double L_ref_ = 0;
+  std::vector<std::size_t> start_;
+  std::vector<int32_t> index_;
+  std::vector<std::size_t> count_;
+};
+
+}  // namespace dustagg

@@ -1,0 +1,117 @@
+#pragma once
+// The full pair interaction (PHYSICS.md 2.8, order of operations 2.10), composed of the normal,
+// sliding, rolling, twisting and damping pieces. Inline, no virtual calls, no allocation: this is
+// the body of the engine's hot loop.
+#include <limits>
+
+#include "dustagg/physics/contact_geometry.hpp"
+#include "dustagg/physics/damping.hpp"
+#include "dustagg/physics/jkr.hpp"
+#include "dustagg/physics/material.hpp"
+#include "dustagg/physics/rolling.hpp"
+#include "dustagg/physics/sliding.hpp"
+#include "dustagg/physics/twisting.hpp"
+
+namespace dustagg {
+
+// Contact-law coefficients in code units. Thresholds set to infinity switch a friction off.
+struct ContactParams {
+  double r1 = 0, R = 0, I1 = 0;
+  double k_s = 0, k_r = 0, k_t = 0;
+  double xi_s_crit = 0, xi_crit = 0, phi_crit = 0;
+  double delta_break = -1.0;  // contact breaks below this overlap (delta_c units); -inf disables
+  double damping = 0.0;       // k_n of the relaxation damping; 0 in collisions
+
+  static ContactParams from(const MaterialConstants& c) {
+    ContactParams p;
+    p.r1 = c.r1; p.R = c.R; p.I1 = c.I1;
+    p.k_s = c.k_s; p.k_r = c.k_r; p.k_t = c.k_t;
+    p.xi_s_crit = c.xi_s_crit; p.xi_crit = c.xi_crit; p.phi_crit = c.phi_crit;
+    return p;
+  }
+  ContactParams& without_friction() {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    xi_s_crit = xi_crit = phi_crit = inf;
+    return *this;
+  }
+  ContactParams& without_breaking() {
+    delta_break = -std::numeric_limits<double>::infinity();
+    return *this;
+  }
+};
+
+// What a contact needs from its two particles at this step.
+struct ContactKinematics {
+  Vec3 r12;          // x1 - x2, minimum image
+  Vec3 dw_old;       // omega1 - omega2 at t_n
+  Vec3 dw_pred;      // predicted omega1 - omega2 at t_{n+1}
+  Vec3 v_rel_half;   // v1 - v2 (image velocity included) at t_{n+1/2}, for damping
+};
+
+struct ContactLoad {
+  Vec3 force1;   // force on 1; on 2 it is -force1
+  Vec3 torque1;  // torque on 1
+  Vec3 torque2;  // torque on 2
+};
+
+// Stored elastic energies of a contact, per channel (normal in the paper's zero point).
+inline ChannelEnergy contact_energy(const ContactParams& p, const ContactState& s, const ContactGeometry& g) {
+  const Vec3 w = sliding::w_vector(s.n1, s.n2, p.r1);
+  ChannelEnergy e;
+  e.normal = jkr::energy(g.delta);
+  e.slide = sliding::energy(p.k_s, sliding::displacement(w, g.nc));
+  e.roll = rolling::energy(p.k_r, rolling::displacement(s.n1, s.n2, p.R));
+  e.twist = twisting::energy(p.k_t, s.phi);
+  return e;
+}
+
+// Evaluates one live contact: inelastic corrections, forces, torques, twist update.
+// s.n1, s.n2 must already be rotated to t_{n+1}. Adds exact dissipation to `dissipated`.
+inline ContactLoad evaluate_contact(const ContactParams& p, const ContactGeometry& g, const ContactKinematics& k,
+                                    double dt, ContactState& s, ChannelEnergy& dissipated) {
+  const double alpha = jkr::alpha_of_delta(g.delta);
+  const double fn = jkr::force_of_alpha(alpha);
+
+  Vec3 w = sliding::w_vector(s.n1, s.n2, p.r1);
+  Vec3 zeta = sliding::displacement(w, g.nc);
+  Vec3 xi = rolling::displacement(s.n1, s.n2, p.R);
+
+  const double zeta2 = norm2(zeta);
+  if (zeta2 > p.xi_s_crit * p.xi_s_crit) {
+    const double us0 = sliding::energy(p.k_s, zeta), ur0 = rolling::energy(p.k_r, xi);
+    sliding::correct(s.n1, s.n2, zeta, std::sqrt(zeta2), p.xi_s_crit, p.r1);
+    w = sliding::w_vector(s.n1, s.n2, p.r1);
+    zeta = sliding::displacement(w, g.nc);
+    xi = rolling::displacement(s.n1, s.n2, p.R);
+    dissipated.slide += us0 - sliding::energy(p.k_s, zeta);
+    dissipated.roll += ur0 - rolling::energy(p.k_r, xi);
+  }
+  const double xi2 = norm2(xi);
+  if (xi2 > p.xi_crit * p.xi_crit) {
+    const double us0 = sliding::energy(p.k_s, zeta), ur0 = rolling::energy(p.k_r, xi);
+    rolling::correct(s.n1, s.n2, xi, std::sqrt(xi2), p.xi_crit, p.r1);
+    w = sliding::w_vector(s.n1, s.n2, p.r1);
+    zeta = sliding::displacement(w, g.nc);
+    xi = rolling::displacement(s.n1, s.n2, p.R);
+    dissipated.roll += ur0 - rolling::energy(p.k_r, xi);
+    dissipated.slide += us0 - sliding::energy(p.k_s, zeta);
+  }
+
+  const sliding::Load sl = sliding::load(p.k_s, p.r1, s.n1, s.n2, w, zeta, g.nc, g.d);
+  const Vec3 mr = rolling::torque1(p.k_r, p.R, s.n1, s.n2);
+
+  s.phi = twisting::advance(s.phi, dt, k.dw_old, s.nc_prev, k.dw_pred, g.nc);
+  dissipated.twist += twisting::clamp(s.phi, p.k_t, p.phi_crit);
+  const Vec3 mt = twisting::torque1(p.k_t, s.phi, g.nc);
+  s.nc_prev = g.nc;
+
+  ContactLoad out{fn * g.nc + sl.force1, sl.torque1 + mr + mt, sl.torque2 - mr - mt};
+  if (p.damping > 0) {
+    const damping::Result dr = damping::normal(p.damping, k.v_rel_half, g.nc);
+    out.force1 += dr.force1;
+    dissipated.damp += dr.power * dt;
+  }
+  return out;
+}
+
+}  // namespace dustagg
