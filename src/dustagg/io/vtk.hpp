@@ -1,0 +1,26 @@
+#pragma once
+// VTK XML PolyData snapshots (.vtp, vertices only, ascii arrays) and the .pvd index that OVITO and
+// ParaView open. Array names follow OVITO's automatic mapping (id, radius, v, omega, type).
+#include <string>
+#include <vector>
+
+#include "dustagg/build/aggregate.hpp"
+#include "dustagg/physics/material.hpp"
+
+namespace dustagg {
+
+struct ScalarArray {
+  std::string name;
+  std::vector<double> values;  // one per monomer
+};
+
+// Positions in metres; adds per-monomer coordination and aggregate (body / component) id.
+void write_vtp(const std::string& path, const Aggregate& agg, const MaterialConstants& c,
+               const std::vector<ScalarArray>& extra = {});
+
+struct PvdEntry { double time_s; std::string file; };
+void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries);
+
+std::vector<double> coordination_numbers(const Aggregate& agg);
+
+}  // namespace dustagg
