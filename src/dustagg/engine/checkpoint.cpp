@@ -49,6 +49,7 @@ void write_state(std::ostream& out, const System& sys) {
   put_vec(out, p.id); put_vec(out, p.body);
   const ContactTable& c = sys.contacts();
   put_vec(out, c.pair); put_vec(out, c.state); put_vec(out, c.shift); put_vec(out, c.dissipated); put_vec(out, c.load);
+  put_vec(out, sys.particle_books());
 }
 
 System read_state(std::istream& in) {
@@ -80,6 +81,7 @@ System read_state(std::istream& in) {
   ContactTable& c = sys.contacts();
   get_vec(in, c.pair, "contacts"); get_vec(in, c.state, "contact state"); get_vec(in, c.shift, "contact shift");
   get_vec(in, c.dissipated, "contact books"); get_vec(in, c.load, "contact loads");
+  get_vec(in, sys.particle_books(), "monomer books");
   const std::size_t nc = c.pair.size();
   if (c.state.size() != nc || c.shift.size() != nc || c.dissipated.size() != nc || c.load.size() != nc)
     throw std::runtime_error("inconsistent contact arrays in state");

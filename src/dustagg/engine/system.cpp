@@ -146,6 +146,8 @@ std::size_t System::create_contacts(double dt_twist) {
       const double u0 = jkr::energy(g.delta);
       broken_dissipated_.normal -= u0;
       created_ -= u0;
+      particle_books_[cand.i].normal -= 0.5 * u0;
+      particle_books_[cand.j].normal -= 0.5 * u0;
       ChannelEnergy dis;
       const ContactLoad load = evaluate_contact(params_, g, kinematics(cand.i, cand.j, cand.r12, cand.s), dt_twist, s, dis);
       contacts_.add(cand.i, cand.j, s, cand.s);
@@ -160,7 +162,13 @@ std::size_t System::create_contacts(double dt_twist) {
 void System::remove_broken() {
   std::size_t out = 0;
   for (std::size_t c = 0; c < contacts_.size(); ++c) {
-    if (broken_[c]) { broken_dissipated_ += contacts_.dissipated[c]; continue; }
+    if (broken_[c]) {
+      broken_dissipated_ += contacts_.dissipated[c];
+      const ChannelEnergy half = contacts_.dissipated[c].scaled(0.5);
+      particle_books_[contacts_.pair[c][0]] += half;
+      particle_books_[contacts_.pair[c][1]] += half;
+      continue;
+    }
     if (out != c) {
       contacts_.pair[out] = contacts_.pair[c];
       contacts_.state[out] = contacts_.state[c];
@@ -214,6 +222,7 @@ void System::gather_and_correct(bool correct_velocities) {
 
 void System::initialize() {
   const std::size_t n = particles_.size();
+  particle_books_.resize(n);
   rotation_.assign(n, Mat3{});
   omega_pred_ = particles_.omega;
   v_half_ = particles_.v;
@@ -232,6 +241,7 @@ void System::initialize() {
 
 void System::resume() {
   const std::size_t n = particles_.size();
+  particle_books_.resize(n);
   rotation_.assign(n, Mat3{});
   omega_pred_.assign(n, Vec3{});
   v_half_.assign(n, Vec3{});
@@ -278,6 +288,18 @@ EnergyBooks System::energy() const {
   b.dissipated += deterministic_sum<ChannelEnergy>(contacts_.size(), [&](std::size_t c) { return contacts_.dissipated[c]; });
   b.created = created_;
   return b;
+}
+
+std::vector<ChannelEnergy> System::particle_dissipation() const {
+  std::vector<ChannelEnergy> out = particle_books_;
+  out.resize(particles_.size());
+  // Serial over contacts in table order: deterministic, and only called for analyses.
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const ChannelEnergy half = contacts_.dissipated[c].scaled(0.5);
+    out[contacts_.pair[c][0]] += half;
+    out[contacts_.pair[c][1]] += half;
+  }
+  return out;
 }
 
 Vec3 System::total_momentum() const {

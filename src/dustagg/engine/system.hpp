@@ -58,6 +58,11 @@ class System {
   // Books of contacts already broken (their energies live on here) and of creation.
   const ChannelEnergy& broken_books() const { return broken_dissipated_; }
   double created_energy() const { return created_; }
+  // Per-monomer share (half each) of the books of broken contacts and of contact creation; with
+  // the live contacts' books this gives each monomer's cumulative dissipation (PHYSICS.md 2.9).
+  const std::vector<ChannelEnergy>& particle_books() const { return particle_books_; }
+  std::vector<ChannelEnergy>& particle_books() { return particle_books_; }
+  std::vector<ChannelEnergy> particle_dissipation() const;
   Vec3 total_momentum() const;
   Vec3 total_angular_momentum() const;
   // Virial pressure (PHYSICS.md 6.4) for a periodic cell; code units F_c / delta_c^2.
@@ -96,6 +101,7 @@ class System {
   int64_t step_ = 0;
   ChannelEnergy broken_dissipated_;
   double created_ = 0;
+  std::vector<ChannelEnergy> particle_books_;
 
   // Per-step scratch, sized to the particle count.
   std::vector<Mat3> rotation_;

@@ -36,6 +36,7 @@ struct ChannelEnergy {
     return *this;
   }
   double total() const { return normal + slide + roll + twist + damp; }
+  ChannelEnergy scaled(double f) const { return {normal * f, slide * f, roll * f, twist * f, damp * f}; }
 };
 
 }  // namespace dustagg

@@ -1,0 +1,31 @@
+# Two commands do all the set-up on a fresh Debian 12 machine: `make demo` and `make test`.
+DEB_PACKAGES := build-essential cmake pkg-config git libcli11-dev libtomlplusplus-dev nlohmann-json3-dev \
+                libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev python3 python3-numpy python3-matplotlib
+BIN := build/bin/dustagg
+JOBS ?= 2
+
+.PHONY: all deps build demo test bench validation clean
+
+all: build
+
+deps:
+	@./tools/ensure_deps.sh $(DEB_PACKAGES)
+
+build: deps
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release -j $(JOBS)
+
+demo: build
+	@./tools/demo.sh
+
+test: build
+	@ctest --preset release -j $(JOBS)
+
+bench: build
+	@$(BIN) bench --threads 2
+
+validation: build
+	@ctest --test-dir build -L validation --output-on-failure
+
+clean:
+	rm -rf build build-debug build-asan
