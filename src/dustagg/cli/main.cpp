@@ -16,6 +16,14 @@ int main(int argc, char** argv) {
   dustagg::cli::add_material_command(app);
   dustagg::cli::add_pair_command(app);
   dustagg::cli::add_bench_command(app);
+  dustagg::cli::add_bcca_command(app);
+  dustagg::cli::add_cpe_command(app);
+  dustagg::cli::add_compress_command(app);
+  dustagg::cli::add_sphere_command(app);
+  dustagg::cli::add_relax_command(app);
+  dustagg::cli::add_info_command(app);
+  dustagg::cli::add_export_command(app);
+  dustagg::cli::add_collide_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,7 @@
 #include "dustagg/engine/neighbor_list.hpp"
 
+#include "dustagg/engine/deterministic_sum.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -9,7 +11,7 @@ bool NeighborList::needs_rebuild(const std::vector<Vec3>& x, const Box& box) con
   if (!valid_ || x.size() != x_ref_.size()) return true;
   double max2 = 0;
   const std::size_t n = x.size();
-#pragma omp parallel for schedule(static) reduction(max : max2)
+#pragma omp parallel for schedule(static) reduction(max : max2) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) max2 = std::max(max2, norm2(box.minimum_image(x[i], x_ref_[i])));
   // A pair distance changes by at most the two displacements plus the change of the image lattice.
   const double lattice = box.periodic ? std::sqrt(3.0) * std::abs(box.L - L_ref_) : 0.0;
@@ -112,7 +114,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
           }
         }
   };
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t cnt = 0;
     visit(i, [&](int32_t) { ++cnt; });
@@ -120,7 +122,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
   }
   for (std::size_t i = 0; i < n; ++i) start_[i + 1] = start_[i] + count_[i];
   index_.resize(start_[n]);
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t k = start_[i];
     visit(i, [&](int32_t j) { index_[k++] = j; });

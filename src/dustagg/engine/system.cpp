@@ -44,7 +44,7 @@ void System::predict() {
   const Vec3* w = particles_.omega.data();
   const Vec3* f = particles_.force.data();
   const Vec3* m = particles_.torque.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     v_half_[i] = v[i] + (0.5 * dt) * f[i];
     x[i] += dt * v_half_[i];
@@ -57,7 +57,7 @@ void System::wrap_periodic() {
   if (!box_.periodic) return;
   const std::size_t n = particles_.size();
   const double L = box_.L, Ldot = box_.Ldot;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3& p = particles_.x[i];
     for (int k = 0; k < 3; ++k) {
@@ -82,7 +82,7 @@ bool System::evaluate_contacts(double dt_twist) {
   broken_.assign(nc, 0);
   int any_broken = 0;
   const double break_d = 2 * params_.r1 - params_.delta_break;
-#pragma omp parallel for schedule(static) reduction(| : any_broken)
+#pragma omp parallel for schedule(static) reduction(| : any_broken) if (nc > kParallelMin)
   for (std::size_t c = 0; c < nc; ++c) {
     const auto [i, j] = contacts_.pair[c];
     ContactState& s = contacts_.state[c];
@@ -120,7 +120,7 @@ std::size_t System::create_contacts(double dt_twist) {
   const double touch2 = 4 * params_.r1 * params_.r1 * (1 + kTouchTolerance);
   struct Candidate { int32_t i, j; Vec3 r12; ImageShift s; };
   std::vector<std::vector<Candidate>> found;
-#pragma omp parallel
+#pragma omp parallel if (n > kParallelMin)
   {
     const int nth = omp_get_num_threads(), tid = omp_get_thread_num();
 #pragma omp single
@@ -141,13 +141,15 @@ std::size_t System::create_contacts(double dt_twist) {
     for (const Candidate& cand : list) {
       const ContactGeometry g = contact_geometry(cand.r12, params_.r1);
       ContactState s = new_contact_state(g.nc);
-      // A contact made inside a step starts at delta > 0; the energy it skipped is booked so the
-      // totals close (PHYSICS.md 2.9, A31).
+      // A contact made inside a step starts at delta > 0; what the potential skipped is E_create
+      // (PHYSICS.md 2.9, A31), booked as dissipation only if asked (see ContactParams).
       const double u0 = jkr::energy(g.delta);
-      broken_dissipated_.normal -= u0;
       created_ -= u0;
-      particle_books_[cand.i].normal -= 0.5 * u0;
-      particle_books_[cand.j].normal -= 0.5 * u0;
+      if (params_.creation_books_potential) {
+        broken_dissipated_.normal -= u0;
+        particle_books_[cand.i].normal -= 0.5 * u0;
+        particle_books_[cand.j].normal -= 0.5 * u0;
+      }
       ChannelEnergy dis;
       const ContactLoad load = evaluate_contact(params_, g, kinematics(cand.i, cand.j, cand.r12, cand.s), dt_twist, s, dis);
       contacts_.add(cand.i, cand.j, s, cand.s);
@@ -202,7 +204,7 @@ void System::gather_and_correct(bool correct_velocities) {
   ScopedTimer t(timers_.integration);
   const std::size_t n = particles_.size();
   const double half_dt = 0.5 * dt_, inv_I = 1.0 / params_.I1;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 f, m;
     for (std::size_t k = adj_start_[i]; k < adj_start_[i + 1]; ++k) {

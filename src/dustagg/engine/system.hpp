@@ -18,7 +18,7 @@ struct EnergyBooks {
   double kinetic_translation = 0, kinetic_rotation = 0;
   ChannelEnergy elastic;     // stored in live contacts (damp unused)
   ChannelEnergy dissipated;  // cumulative, per channel
-  double created = 0;        // E_create diagnostic: energy booked at contact creation (in dissipated.normal)
+  double created = 0;        // E_create diagnostic: -U_n(delta_new) summed over created contacts
   double kinetic() const { return kinetic_translation + kinetic_rotation; }
   double total() const { return kinetic() + elastic.total() + dissipated.total(); }
 };

@@ -21,6 +21,15 @@ struct ContactParams {
   double xi_s_crit = 0, xi_crit = 0, phi_crit = 0;
   double delta_break = -1.0;  // contact breaks below this overlap (delta_c units); -inf disables
   double damping = 0.0;       // k_n of the relaxation damping; 0 in collisions
+  // How an inelastic slip is booked (docs/physics-choices.md). Work: the friction work k x_c
+  // (|x| - x_c), which is what the velocity-Verlet motion loses against the capped spring force;
+  // the books then close to O(dt^2). Potential: the exact drop of the spring energy (PHYSICS.md
+  // A9), which books an extra k (|x| - x_c)^2 / 2 per slipping step that the motion never had.
+  bool slip_books_work = true;
+  // Whether a contact created at delta_new > 0 books -U_n(delta_new) as dissipation (PHYSICS.md
+  // A31). The skipped potential is regained by the motion through the first velocity-Verlet kick,
+  // so booking it double counts on average; off by default. E_create is recorded either way.
+  bool creation_books_potential = false;
 
   static ContactParams from(const MaterialConstants& c) {
     ContactParams p;
@@ -76,24 +85,31 @@ inline ContactLoad evaluate_contact(const ContactParams& p, const ContactGeometr
   Vec3 zeta = sliding::displacement(w, g.nc);
   Vec3 xi = rolling::displacement(s.n1, s.n2, p.R);
 
+  // Energy released by a slip from |x| to x_c, per the booking choice above. The small change a
+  // correction causes in the other channel is always booked exactly, to that channel.
+  auto released = [&](double k, double x, double xc, double u_before, double u_after) {
+    return p.slip_books_work ? k * xc * (x - xc) : u_before - u_after;
+  };
   const double zeta2 = norm2(zeta);
   if (zeta2 > p.xi_s_crit * p.xi_s_crit) {
     const double us0 = sliding::energy(p.k_s, zeta), ur0 = rolling::energy(p.k_r, xi);
-    sliding::correct(s.n1, s.n2, zeta, std::sqrt(zeta2), p.xi_s_crit, p.r1);
+    const double zn = std::sqrt(zeta2);
+    sliding::correct(s.n1, s.n2, zeta, zn, p.xi_s_crit, p.r1);
     w = sliding::w_vector(s.n1, s.n2, p.r1);
     zeta = sliding::displacement(w, g.nc);
     xi = rolling::displacement(s.n1, s.n2, p.R);
-    dissipated.slide += us0 - sliding::energy(p.k_s, zeta);
+    dissipated.slide += released(p.k_s, zn, p.xi_s_crit, us0, sliding::energy(p.k_s, zeta));
     dissipated.roll += ur0 - rolling::energy(p.k_r, xi);
   }
   const double xi2 = norm2(xi);
   if (xi2 > p.xi_crit * p.xi_crit) {
     const double us0 = sliding::energy(p.k_s, zeta), ur0 = rolling::energy(p.k_r, xi);
-    rolling::correct(s.n1, s.n2, xi, std::sqrt(xi2), p.xi_crit, p.r1);
+    const double xn = std::sqrt(xi2);
+    rolling::correct(s.n1, s.n2, xi, xn, p.xi_crit, p.r1);
     w = sliding::w_vector(s.n1, s.n2, p.r1);
     zeta = sliding::displacement(w, g.nc);
     xi = rolling::displacement(s.n1, s.n2, p.R);
-    dissipated.roll += ur0 - rolling::energy(p.k_r, xi);
+    dissipated.roll += released(p.k_r, xn, p.xi_crit, ur0, rolling::energy(p.k_r, xi));
     dissipated.slide += us0 - sliding::energy(p.k_s, zeta);
   }
 
@@ -101,7 +117,9 @@ inline ContactLoad evaluate_contact(const ContactParams& p, const ContactGeometr
   const Vec3 mr = rolling::torque1(p.k_r, p.R, s.n1, s.n2);
 
   s.phi = twisting::advance(s.phi, dt, k.dw_old, s.nc_prev, k.dw_pred, g.nc);
-  dissipated.twist += twisting::clamp(s.phi, p.k_t, p.phi_crit);
+  const double phi_before = std::abs(s.phi);
+  const double twist_drop = twisting::clamp(s.phi, p.k_t, p.phi_crit);
+  if (twist_drop > 0) dissipated.twist += p.slip_books_work ? p.k_t * p.phi_crit * (phi_before - p.phi_crit) : twist_drop;
   const Vec3 mt = twisting::torque1(p.k_t, s.phi, g.nc);
   s.nc_prev = g.nc;
 

@@ -21,7 +21,11 @@ inline double alpha_of_delta(double delta) {
   double disc = 1.0 / 1296.0 + y * y * y / 729.0;
   disc = disc > 0 ? disc : 0;
   const double sq = std::sqrt(disc);
-  const double m = std::cbrt(1.0 / 36.0 + sq) + std::cbrt(1.0 / 36.0 - sq);
+  // m = u + v with u v = -y/9 and u^3 + v^3 = 1/18. For y >= 0, v <= 0 and u + v cancels, so it
+  // is computed as (u^3 + v^3)/(u^2 - u v + v^2) instead: full precision near touching (y = 0).
+  const double u = std::cbrt(1.0 / 36.0 + sq);
+  const double v = -y / (9.0 * u);
+  const double m = y >= 0 ? (1.0 / 18.0) / (u * u - u * v + v * v) : u + v;
   const double s2m = std::sqrt(2 * m);
   double inner = 4.0 / (3.0 * s2m) - 2 * m;
   inner = inner > 0 ? inner : 0;

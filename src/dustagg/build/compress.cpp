@@ -1,0 +1,214 @@
+#include "dustagg/build/compress.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <unordered_set>
+
+#include "dustagg/build/aggregate_stats.hpp"
+
+namespace dustagg {
+
+namespace {
+
+constexpr double kPhiMax = 0.7404804896930610;  // sqrt(2) pi / 6, fcc
+
+uint64_t pair_key(int32_t a, int32_t b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
+}
+
+std::vector<Vec3> wrapped(const std::vector<Vec3>& x, double L) {
+  std::vector<Vec3> w(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i)
+    for (int k = 0; k < 3; ++k) w[i][k] = x[i][k] - L * std::floor(x[i][k] / L);
+  return w;
+}
+
+CompressRow make_row(const System& sys) {
+  const EnergyBooks e = sys.energy();
+  const double L = sys.box().L, n = static_cast<double>(sys.particles().size());
+  CompressRow r;
+  r.step = sys.step_count();
+  r.time = sys.time();
+  r.L = L;
+  r.phi = cell_filling_factor(sys.particles().size(), L, sys.params().r1);
+  r.pressure = sys.virial_pressure();
+  r.pressure_contacts = r.pressure - 2 * e.kinetic_translation / (3 * L * L * L);  // sum m v^2 = 2 K_trans
+  r.contacts = sys.contacts().size();
+  r.mean_coordination = 2.0 * static_cast<double>(r.contacts) / n;
+  r.kinetic = e.kinetic();
+  r.elastic = e.elastic.total();
+  r.dissipated_damp = e.dissipated.damp;
+  r.dissipated_total = e.dissipated.total();
+  return r;
+}
+
+}  // namespace
+
+double compressive_strength(double phi, double E_roll, double r1) {
+  return E_roll / (r1 * r1 * r1) * std::pow(1.0 / phi - 1.0 / kPhiMax, -3.0);
+}
+
+double arakawa_coordination(double phi) { return 2.0 + 9.38 * std::pow(phi, 1.62); }
+
+namespace {
+// Counts non-bonded touching pairs of one cell at trial sides L; the bond set is built once. A
+// sparse cell hash (cells of side >= 2 r1, sorted keys) keeps each count O(N log N) however
+// large and empty the box is: the first-touch scan calls it hundreds of times at L ~ 10^3 r1.
+class TouchCounter {
+ public:
+  TouchCounter(const Aggregate& cell, double r1) : cell_(cell), r1_(r1) {
+    bonded_.reserve(2 * cell.contacts.size());
+    for (const auto& p : cell.contacts.pair) bonded_.insert(pair_key(p[0], p[1]));
+  }
+  std::size_t operator()(double L) const {
+    Box box;
+    box.periodic = true;
+    box.L = L;
+    const std::vector<Vec3> x = wrapped(cell_.particles.x, L);
+    const auto nc = static_cast<int64_t>(std::max(1.0, std::floor(L / (2 * r1_))));
+    const double h = L / static_cast<double>(nc);
+    auto coord = [&](double v) { return std::min<int64_t>(nc - 1, static_cast<int64_t>(v / h)); };
+    auto key = [&](int64_t a, int64_t b, int64_t c) { return (((a + nc) % nc) * nc + (b + nc) % nc) * nc + (c + nc) % nc; };
+    const std::size_t n = x.size();
+    std::vector<std::pair<int64_t, int32_t>> order(n);
+    for (std::size_t i = 0; i < n; ++i)
+      order[i] = {key(coord(x[i].x), coord(x[i].y), coord(x[i].z)), static_cast<int32_t>(i)};
+    std::sort(order.begin(), order.end());
+    const double touch2 = 4 * r1_ * r1_;
+    std::size_t count = 0;
+    const int64_t reach = 1;  // neighbour cells, deduplicated below for boxes of 1 or 2 cells
+    for (std::size_t i = 0; i < n; ++i) {
+      const int64_t a = coord(x[i].x), b = coord(x[i].y), c = coord(x[i].z);
+      std::vector<int64_t> seen;
+      for (int64_t da = -reach; da <= reach; ++da)
+        for (int64_t db = -reach; db <= reach; ++db)
+          for (int64_t dc = -reach; dc <= reach; ++dc) {
+            const int64_t k = key(a + da, b + db, c + dc);
+            if (std::find(seen.begin(), seen.end(), k) != seen.end()) continue;
+            seen.push_back(k);
+            auto it = std::lower_bound(order.begin(), order.end(), std::pair<int64_t, int32_t>{k, -1});
+            for (; it != order.end() && it->first == k; ++it) {
+              const int32_t j = it->second;
+              if (static_cast<std::size_t>(j) <= i) continue;
+              if (norm2(box.minimum_image(x[i], x[j])) < touch2 && !bonded_.count(pair_key(static_cast<int32_t>(i), j)))
+                ++count;
+            }
+          }
+    }
+    return count;
+  }
+
+ private:
+  const Aggregate& cell_;
+  double r1_;
+  std::unordered_set<uint64_t> bonded_;
+};
+}  // namespace
+
+std::size_t new_touching_pairs(const Aggregate& cell, double L, double r1) { return TouchCounter(cell, r1)(L); }
+
+Aggregate make_initial_cell(const Aggregate& agg, double r1) {
+  if (agg.box.periodic) throw std::invalid_argument("make_initial_cell expects an open aggregate");
+  if (agg.size() == 0) throw std::invalid_argument("cannot compress an empty aggregate");
+  Vec3 lo = agg.particles.x[0], hi = lo;
+  for (const Vec3& p : agg.particles.x)
+    for (int k = 0; k < 3; ++k) { lo[k] = std::min(lo[k], p[k]); hi[k] = std::max(hi[k], p[k]); }
+  double L = 0;
+  for (int k = 0; k < 3; ++k) L = std::max(L, hi[k] - lo[k]);
+  L += 2 * r1;  // 6.1: largest extent plus one monomer diameter
+  Aggregate cell = agg;
+  translate(cell, Vec3{r1, r1, r1} - lo);  // into [0, L0)^3
+  for (Vec3& v : cell.particles.v) v = {};
+  for (Vec3& w : cell.particles.omega) w = {};
+  TouchCounter touching(cell, r1);
+  while (touching(L) > 0) L *= 1.01;
+  cell.box.periodic = true;
+  cell.box.L = L;
+  cell.box.Ldot = 0;
+  return cell;
+}
+
+double first_image_contact_side(const Aggregate& cell, double r1) {
+  TouchCounter touching(cell, r1);
+  double hi = cell.box.L;
+  if (touching(hi) > 0) return hi;  // already touching: nothing to skip
+  // A pair (i, j, s) touches while |x_i - x_j - L s| < 2 r1, a window of width >= 4 r1 / |s| in
+  // L; steps of r1 / 4 cannot jump over one for |s| <= 15. Stop at 4 r1 (minimum image limit).
+  const double step = 0.25 * r1;
+  double lo = hi - step;
+  while (lo > 4 * r1 && touching(lo) == 0) { hi = lo; lo -= step; }
+  if (lo <= 4 * r1) return hi;
+  while (hi - lo > 1e-6 * hi) {
+    const double mid = 0.5 * (lo + hi);
+    (touching(mid) == 0 ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+void compress_cell(Aggregate cell, const ContactParams& params, const CompressOptions& opt,
+                   const CompressCallbacks& cb, double start_time, int64_t start_step) {
+  if (!cell.box.periodic) throw std::invalid_argument("compress_cell needs a periodic cell");
+  if (!(opt.strain_rate > 0) || !(opt.dt > 0)) throw std::invalid_argument("strain rate and dt must be positive");
+  const double r1 = params.r1;
+  const std::size_t n = cell.size();
+  std::vector<double> targets = opt.targets;
+  std::sort(targets.begin(), targets.end());
+  const double phi0 = cell_filling_factor(n, cell.box.L, r1);
+  for (double t : targets)
+    if (!(t > phi0 && t < kPhiMax)) throw std::invalid_argument("targets must lie between the cell's filling factor and 0.74");
+
+  if (opt.fast_approach) {
+    const double L1 = first_image_contact_side(cell, r1);
+    cell.box.L = L1;
+    for (Vec3& p : cell.particles.x)
+      for (int k = 0; k < 3; ++k) p[k] -= L1 * std::floor(p[k] / L1);
+  }
+  ContactParams p = params;
+  p.damping = opt.damping;
+  System sys = make_system(std::move(cell), p, opt.dt);
+  sys.restore_clock(start_time, start_step);
+
+  const auto log_steps = std::max<int64_t>(1, std::llround(opt.log_every / opt.dt));
+  const double t_begin = sys.time();
+  auto emit = [&](double remaining) {
+    if (cb.log) cb.log(make_row(sys));
+    if (cb.progress)
+      cb.progress({sys.time(), cell_filling_factor(n, sys.box().L, r1), sys.box().L, remaining, sys.time() - t_begin});
+    if (cb.checkpoint) cb.checkpoint(sys);
+  };
+  auto remaining_time = [&](double L, std::size_t next) {
+    const double L_last = cell_side_for(n, targets.back(), r1);
+    return std::log(L / L_last) / opt.strain_rate + opt.hold_time * static_cast<double>(targets.size() - next);
+  };
+
+  emit(remaining_time(sys.box().L, 0));
+  for (std::size_t next = 0; next < targets.size(); ++next) {
+    const double L_target = cell_side_for(n, targets[next], r1);
+    const double L_s = sys.box().L;
+    int64_t k = 0;
+    // L(t) = L_s exp(-C_v (t - t_s)) evaluated from the step count (no drift), clamped to hit
+    // the target side exactly on the step that crosses it.
+    while (sys.box().L > L_target) {
+      ++k;
+      double L = L_s * std::exp(-opt.strain_rate * opt.dt * static_cast<double>(k));
+      if (L < L_target) L = L_target;
+      sys.set_box(L, -opt.strain_rate * L);
+      sys.step();
+      if (sys.step_count() % log_steps == 0) emit(remaining_time(L, next));
+    }
+    if (opt.hold_time > 0) {
+      sys.set_box(L_target, 0.0);
+      const auto hold_steps = std::llround(opt.hold_time / opt.dt);
+      for (int64_t h = 0; h < hold_steps; ++h) {
+        sys.step();
+        if (sys.step_count() % log_steps == 0) emit(remaining_time(L_target, next) - opt.hold_time * (h + 1) / hold_steps);
+      }
+    }
+    if (cb.log) cb.log(make_row(sys));
+    if (cb.snapshot) cb.snapshot(targets[next], sys);
+  }
+}
+
+}  // namespace dustagg

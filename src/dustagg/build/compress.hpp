@@ -1,0 +1,76 @@
+#pragma once
+// Compression of an aggregate in a cubic periodic box whose side shrinks at a constant strain
+// rate (PHYSICS.md 6; Kataoka et al. 2013, Tatsuuma et al. 2023): L(t) = L_s exp(-C_v (t - t_s)),
+// particle coordinates are not rescaled, the aggregate is squeezed by its own images through the
+// faces, and the relaxation damping of Section 4 is on (A4).
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "dustagg/build/aggregate.hpp"
+
+namespace dustagg {
+
+// Default C_v in 1/t_c. The spec's 3e-7 (A4) costs ~7e7 steps for 16384 monomers; this value
+// passed the quasi-static check of 6.2 (rate vs rate/3) as measured in docs/preparation.md.
+inline constexpr double kDefaultStrainRate = 1e-5;
+
+struct CompressOptions {
+  std::vector<double> targets;           // filling factors to snapshot at, ascending, < 0.74
+  double strain_rate = kDefaultStrainRate;  // C_v, 1/t_c
+  double damping = 0.01;                 // k_n of Section 4
+  double dt = 0.1;                       // t_c
+  // 6.2 optimisation: until the aggregate first touches an image nothing physical happens, so the
+  // box jumps (geometrically, no dynamics) to just above the side of that first touch.
+  bool fast_approach = true;
+  double log_every = 100;                // t_c between log rows
+  double hold_time = 0;                  // optional (6.4): t_c held at fixed L before each snapshot
+};
+
+struct CompressRow {
+  int64_t step;
+  double time;               // t_c since the start of the compression (cumulative across resumes)
+  double phi, L;             // filling factor, cell side (code units)
+  double pressure;           // virial pressure of 6.4, F_c / delta_c^2 (kinetic + contacts)
+  double pressure_contacts;  // its contact part alone
+  double mean_coordination;  // 2 N_c / N
+  std::size_t contacts;
+  double kinetic, elastic, dissipated_damp, dissipated_total;  // F_c delta_c
+};
+
+struct CompressProgress {
+  double time, phi, L;
+  double remaining_time;     // t_c of dynamics left to the last target (holds included)
+  double time_done;          // t_c of dynamics done in this call
+};
+
+struct CompressCallbacks {
+  std::function<void(const CompressRow&)> log;
+  std::function<void(double target, const System&)> snapshot;  // at each target (box at L_target)
+  std::function<void(const CompressProgress&)> progress;       // once per log row
+  std::function<void(const System&)> checkpoint;                // once per log row; may ignore
+};
+
+// The initial periodic box of 6.1 for an open aggregate: L0 = max extent + 2 r1, enlarged by 1%
+// until no non-bonded minimum-image pair touches; the aggregate is translated into [0, L0)^3.
+Aggregate make_initial_cell(const Aggregate& agg, double r1);
+
+// Largest side L <= cell.box.L (to 1e-6 relative) at which no non-bonded pair touches, found by
+// scanning down in steps of r1/4 (smaller than any pair's touching window) and bisecting.
+double first_image_contact_side(const Aggregate& cell, double r1);
+
+// Number of pairs closer than 2 r1 in the periodic box of side L that are not contacts of cell.
+std::size_t new_touching_pairs(const Aggregate& cell, double L, double r1);
+
+// Runs the compression from cell (periodic, at rest or continuing) through all targets.
+// start_time / start_step continue the clock of a resumed cell.
+void compress_cell(Aggregate cell, const ContactParams& params, const CompressOptions& opt,
+                   const CompressCallbacks& cb, double start_time = 0, int64_t start_step = 0);
+
+// Tatsuuma et al. (2023) compressive strength, PHYSICS.md 6.4: E_roll / r1^3 (1/phi - 1/phi_max)^-3
+// (in the units E_roll and r1 are given in).
+double compressive_strength(double phi, double E_roll, double r1);
+// Arakawa et al. (2019) mean coordination of compressed BCCAs, 2 + 9.38 phi^1.62 (6.4).
+double arakawa_coordination(double phi);
+
+}  // namespace dustagg

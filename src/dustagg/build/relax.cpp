@@ -1,0 +1,105 @@
+#include "dustagg/build/relax.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+namespace dustagg {
+
+RelaxOptions RelaxOptions::fast() {
+  RelaxOptions o;
+  o.sample_every = 50;
+  o.stable_time = 1e3;
+  o.min_time = 5e2;
+  o.max_time = 2e4;
+  o.ke_per_monomer = 1e-2;
+  return o;
+}
+
+namespace {
+
+// Solves A x = b for a symmetric positive definite 3x3 A (Cramer's rule; A is well conditioned:
+// the inertia tensor of N >= 1 spheres includes N I1 on the diagonal).
+Vec3 solve3(const double a[3][3], const Vec3& b) {
+  const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                     a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+  Vec3 x;
+  for (int c = 0; c < 3; ++c) {
+    double m[3][3];
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) m[r][k] = (k == c) ? b[r] : a[r][k];
+    x[c] = (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+            m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) / det;
+  }
+  return x;
+}
+
+double kinetic_energy(const System& sys) {
+  const EnergyBooks e = sys.energy();
+  return e.kinetic();
+}
+
+}  // namespace
+
+void remove_rigid_motion(Aggregate& agg, double I1) {
+  Particles& p = agg.particles;
+  const std::size_t n = p.size();
+  if (n == 0) return;
+  const Vec3 c = center_of_mass(p);
+  Vec3 vcm;
+  for (const Vec3& v : p.v) vcm += v;
+  vcm = vcm / static_cast<double>(n);
+  for (Vec3& v : p.v) v -= vcm;
+  // Angular momentum about the COM and the inertia tensor (unit masses, spheres of inertia I1).
+  Vec3 L;
+  double inertia[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 r = p.x[i] - c;
+    L += cross(r, p.v[i]) + I1 * p.omega[i];
+    const double r2 = norm2(r);
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) inertia[a][b] += (a == b ? r2 + I1 : 0.0) - r[a] * r[b];
+  }
+  const Vec3 w = solve3(inertia, L);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.v[i] -= cross(w, p.x[i] - c);
+    p.omega[i] -= w;
+  }
+}
+
+RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOptions& opt,
+                            const RelaxCallback& progress) {
+  if (agg.box.periodic) throw std::invalid_argument("relax_aggregate is for open aggregates");
+  if (!(opt.sample_every > 0) || !(opt.dt > 0)) throw std::invalid_argument("relaxation needs positive dt and sampling");
+  RelaxReport rep;
+  rep.monomers_before = agg.size();
+  rep.contacts_before = agg.contacts.size();
+  params.damping = opt.damping;
+  System sys = make_system(std::move(agg), params, opt.dt);
+  const auto steps_per_sample = std::max<int64_t>(1, std::llround(opt.sample_every / opt.dt));
+  const double n = static_cast<double>(sys.particles().size());
+  std::size_t last_count = sys.contacts().size();
+  double last_change = 0, t = 0, ke = 0;
+  while (true) {
+    sys.run(steps_per_sample);
+    t = sys.time();
+    const std::size_t count = sys.contacts().size();
+    if (count != last_count) { last_count = count; last_change = t; }
+    ke = kinetic_energy(sys) / n;
+    if (progress) progress({t, count, ke, t - last_change});
+    // A19: constant contact count for stable_time and nearly at rest, after min_time; or the cap.
+    if (t >= opt.min_time && t - last_change >= opt.stable_time && ke < opt.ke_per_monomer) { rep.converged = true; break; }
+    if (t >= opt.max_time) break;
+  }
+  rep.time = t;
+  rep.ke_per_monomer = ke;
+  agg = extract_aggregate(sys);
+  keep_largest_component(agg);
+  remove_rigid_motion(agg, params.I1);
+  rep.monomers_after = agg.size();
+  rep.contacts_after = agg.contacts.size();
+  return rep;
+}
+
+}  // namespace dustagg

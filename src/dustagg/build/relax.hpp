@@ -1,0 +1,46 @@
+#pragma once
+// Damped relaxation of an open aggregate (PHYSICS.md 6.6, A19): the contact law plus the pairwise
+// normal damping of Section 4 until the contact count has settled, then fragments are dropped and
+// the rigid motion (COM velocity, total angular momentum) is removed.
+#include <functional>
+
+#include "dustagg/build/aggregate.hpp"
+
+namespace dustagg {
+
+struct RelaxOptions {
+  double damping = 0.01;        // k_n of Section 4 (Tatsuuma et al. 2019 eq. 5)
+  double dt = 0.1;              // t_c
+  double sample_every = 100;    // t_c between contact-count samples
+  double stable_time = 1e4;     // t_c the contact count must stay constant
+  // F_c delta_c: kinetic energy per monomer below which it counts as at rest. A19 suggests 1e-6,
+  // but the pairwise normal damping (A3) leaves tangential (rolling) vibrations of ~1e-3 that
+  // decay with an e-folding time of ~3e4 t_c, so 1e-6 is only met at the 2e5 t_c cap; 1e-3 is
+  // far below every structural energy (E_break = 1.54, E_roll = 11.9). See docs/preparation.md.
+  double ke_per_monomer = 1e-3;
+  double min_time = 5e3;        // t_c
+  double max_time = 2e5;        // t_c (cap)
+  // Test-sized settings: the same criterion over times 10x shorter. Not for production inputs.
+  static RelaxOptions fast();
+};
+
+struct RelaxReport {
+  double time = 0;           // t_c relaxed
+  bool converged = false;    // false when the cap stopped it
+  std::size_t monomers_before = 0, monomers_after = 0;  // after = largest component kept
+  std::size_t contacts_before = 0, contacts_after = 0;
+  double ke_per_monomer = 0;  // at the stop, before removing the rigid motion
+};
+
+struct RelaxProgress { double time; std::size_t contacts; double ke_per_monomer; double stable_for; };
+using RelaxCallback = std::function<void(const RelaxProgress&)>;
+
+// Relaxes agg in place (open boundaries). params.damping is overridden by opt.damping.
+RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOptions& opt,
+                            const RelaxCallback& progress = {});
+
+// Subtracts the centre-of-mass velocity and the rigid rotation carrying the total angular
+// momentum about the centre of mass (sum of m x*v + I1 omega), so both vanish.
+void remove_rigid_motion(Aggregate& agg, double I1);
+
+}  // namespace dustagg

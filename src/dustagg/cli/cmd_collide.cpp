@@ -1,0 +1,84 @@
+#include <fmt/core.h>
+
+#include <atomic>
+#include <csignal>
+#include <filesystem>
+#include <memory>
+
+#include "dustagg/cli/commands.hpp"
+#include "dustagg/cli/common.hpp"
+#include "dustagg/collide/collision_run.hpp"
+#include "dustagg/io/input_error.hpp"
+
+namespace fs = std::filesystem;
+
+namespace dustagg::cli {
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop.store(true); }
+}  // namespace
+
+void add_collide_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("collide", "collide two aggregates head-on and analyse the outcome and energy flows");
+  struct Args {
+    std::string a, b, out;
+    CollisionConfig cfg;
+    bool force = false, quiet = false;
+    int threads = 0;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("A", a->a, "aggregate file (.agg) of body 1")->required();
+  cmd->add_option("B", a->b, "aggregate file of body 2 (default: a second copy of A, independently rotated)");
+  cmd->add_option("--velocity", a->cfg.v_imp_m_s, "impact speed (m/s), relative")->required();
+  cmd->add_option("--seed", a->cfg.seed, "seed of the random orientations")->capture_default_str();
+  cmd->add_option("-o,--output", a->out, "run directory")->required();
+  cmd->add_option("--dt", a->cfg.dt, "time step in t_c")->capture_default_str();
+  cmd->add_option("--end-coefficient", a->cfg.end_coefficient,
+                  "C_end in t_end = C_end (R/r1) (v / 1 m/s)^-1 t_c (paper eq. 8: 6.4e3)")->capture_default_str();
+  cmd->add_option("--impact-parameter", a->cfg.impact_parameter_r1, "offset of body 2 along y, in r1")->capture_default_str();
+  cmd->add_option("--gap", a->cfg.gap_r1, "initial surface gap in r1")->capture_default_str();
+  cmd->add_option("--radius", a->cfg.radius_r1, "nominal R_agg in r1 (default: from the file)");
+  cmd->add_option("--sample-every", a->cfg.sample_every, "steps between energetics samples (default: ~2000 per run)");
+  cmd->add_option("--snapshot-every", a->cfg.snapshot_every, "steps between extra .vtp snapshots (default: none)");
+  cmd->add_option("--checkpoint-every", a->cfg.checkpoint_every_s, "wall seconds between checkpoints")->capture_default_str();
+  cmd->add_flag("--stop-when-separated", a->cfg.stop_when_separated,
+                "end early once the bodies have been apart for 1e3 t_c and recede");
+  cmd->add_option("--threads", a->threads, "OpenMP threads");
+  cmd->add_flag("--force", a->force, "overwrite a finished run or a checkpoint of another run in the directory");
+  cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
+  cmd->callback([a] {
+    require_positive(a->cfg.v_imp_m_s, "--velocity");
+    require_positive(a->cfg.dt, "--dt");
+    require_positive(a->cfg.end_coefficient, "--end-coefficient");
+    require_finite(a->cfg.impact_parameter_r1, "--impact-parameter");
+    require_positive(a->cfg.gap_r1, "--gap");
+    require_finite(a->cfg.radius_r1, "--radius");
+    if (a->cfg.radius_r1 < 0) throw InputError("--radius", "must not be negative");
+    if (a->cfg.sample_every < 0 || a->cfg.snapshot_every < 0) throw InputError("--sample-every/--snapshot-every", "must not be negative");
+    set_threads(a->threads);
+    CollisionInputs in;
+    in.path_a = a->a;
+    in.path_b = a->b.empty() ? a->a : a->b;
+    in.a = read_aggregate_file(in.path_a);
+    in.b = a->b.empty() ? in.a : read_aggregate_file(in.path_b);
+    if (in.a.agg.box.periodic || in.b.agg.box.periodic)
+      throw InputError(in.a.agg.box.periodic ? in.path_a : in.path_b, "is a periodic cell; cut a sphere first (dustagg sphere)");
+    if (in.a.agg.size() == 0 || in.b.agg.size() == 0) throw InputError(in.path_a, "holds no monomers");
+    if (fs::exists(a->out) && !fs::is_directory(a->out)) throw InputError(a->out, "exists and is not a directory");
+    const fs::path summary = fs::path(a->out) / "summary.json";
+    if (fs::exists(summary)) {
+      if (!a->force) throw InputError(a->out, "holds a finished run (summary.json); use --force to overwrite or pick another directory");
+      fs::remove(summary);
+    }
+    if (a->force) fs::remove(fs::path(a->out) / "checkpoint.bin");
+    a->cfg.progress = !a->quiet;
+    std::signal(SIGINT, on_stop_signal);
+    std::signal(SIGTERM, on_stop_signal);
+    const RunStatus st = run_collision(a->cfg, in, a->out, g_stop);
+    if (st == RunStatus::Interrupted) std::exit(130);
+    fmt::print("{}\n", (fs::path(a->out) / "summary.json").string());
+  });
+}
+
+}  // namespace dustagg::cli

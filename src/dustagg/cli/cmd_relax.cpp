@@ -1,0 +1,36 @@
+// `dustagg relax`: damped relaxation of an open aggregate (PHYSICS.md 6.6), e.g. to re-relax a
+// sphere with other stop criteria.
+#include <fmt/core.h>
+
+#include <memory>
+
+#include "dustagg/cli/commands.hpp"
+#include "dustagg/cli/common.hpp"
+#include "dustagg/cli/relax_run.hpp"
+#include "dustagg/io/input_error.hpp"
+
+namespace dustagg::cli {
+
+void add_relax_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("relax", "relax an open aggregate under the damping force until its contacts settle");
+  struct Args { std::string in, out; RelaxArgs relax; int threads = 0; };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("input", a->in, "aggregate file (.agg)")->required();
+  cmd->add_option("-o,--output", a->out, "output aggregate file (.agg)")->required();
+  cmd->add_option("--threads", a->threads, "OpenMP threads");
+  a->relax.add_to(*cmd);
+  cmd->callback([a] {
+    set_threads(a->threads);
+    AggregateFile f = read_input(a->in);
+    if (f.agg.box.periodic) throw InputError(a->in, "is a periodic cell; cut a sphere first (`dustagg sphere`)");
+    const MaterialConstants c = derive_constants(f.material);
+    const RelaxOptions ro = a->relax.resolve();
+    const RelaxReport r = run_relaxation(f.agg, c, ro, "relax");
+    f.properties["relaxation"] = relax_report_json(r);
+    add_provenance(f, "relax", relax_options_json(ro));
+    write_aggregate_file(a->out, f);
+    fmt::print("relax: {} monomers, {} contacts -> {}\n", f.agg.size(), f.agg.contacts.size(), a->out);
+  });
+}
+
+}  // namespace dustagg::cli

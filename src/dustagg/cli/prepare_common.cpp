@@ -1,0 +1,103 @@
+#include "dustagg/cli/prepare_common.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace dustagg::cli {
+
+void RelaxArgs::add_to(CLI::App& cmd) {
+  cmd.add_flag("--relax-fast", fast, "short relaxation for tests (criterion over 10x shorter times)");
+  cmd.add_option("--relax-stable", stable, "t_c the contact count must stay constant (default 1e4)");
+  cmd.add_option("--relax-min", min, "minimum relaxation time, t_c (default 5e3)");
+  cmd.add_option("--relax-max", max, "maximum relaxation time, t_c (default 2e5)");
+  cmd.add_option("--relax-ke", ke, "kinetic energy per monomer at rest, F_c delta_c (default 1e-3; PHYSICS.md A19 suggests 1e-6)");
+}
+
+RelaxOptions RelaxArgs::resolve() const {
+  RelaxOptions o = fast ? RelaxOptions::fast() : RelaxOptions{};
+  if (stable >= 0) o.stable_time = stable;
+  if (min >= 0) o.min_time = min;
+  if (max >= 0) o.max_time = max;
+  if (ke >= 0) o.ke_per_monomer = ke;
+  return o;
+}
+
+nlohmann::json relax_options_json(const RelaxOptions& o) {
+  return {{"damping_kn", o.damping}, {"dt_tc", o.dt}, {"sample_every_tc", o.sample_every},
+          {"stable_time_tc", o.stable_time}, {"ke_per_monomer", o.ke_per_monomer},
+          {"min_time_tc", o.min_time}, {"max_time_tc", o.max_time}};
+}
+
+nlohmann::json relax_report_json(const RelaxReport& r) {
+  return {{"time_tc", r.time}, {"converged", r.converged}, {"monomers_before", r.monomers_before},
+          {"monomers_after", r.monomers_after}, {"contacts_before", r.contacts_before},
+          {"contacts_after", r.contacts_after}, {"ke_per_monomer_at_stop", r.ke_per_monomer}};
+}
+
+ProgressLine::ProgressLine(std::string name)
+    : name_(std::move(name)), tty_(::isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()), last_(start_ - std::chrono::hours(1)) {}
+
+double ProgressLine::elapsed_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+void ProgressLine::update(const std::string& text, bool force) {
+  const auto now = std::chrono::steady_clock::now();
+  const double since = std::chrono::duration<double>(now - last_).count();
+  if (!force && since < (tty_ ? 1.0 : 30.0)) return;
+  last_ = now;
+  if (tty_) {
+    fmt::print(stderr, "\r{}: {}\x1b[K", name_, text);
+    dirty_ = true;
+  } else {
+    fmt::print(stderr, "{}: {}\n", name_, text);
+  }
+  std::fflush(stderr);
+}
+
+void ProgressLine::finish() {
+  if (dirty_) fmt::print(stderr, "\n");
+  dirty_ = false;
+}
+
+std::string format_duration(double s) {
+  if (!(s >= 0) || s > 1e9) return "?";
+  const long t = static_cast<long>(s + 0.5);
+  if (t >= 86400) return fmt::format("{}d{:02}h{:02}m", t / 86400, t % 86400 / 3600, t % 3600 / 60);
+  return fmt::format("{:02}:{:02}:{:02}", t / 3600, t % 3600 / 60, t % 60);
+}
+
+nlohmann::json stats_json(const AggregateStats& s, const MaterialConstants& c) {
+  const double m = c.delta_c_m, r1 = c.r1;
+  nlohmann::json j = {{"monomers", s.monomers},
+                      {"contacts", s.contacts},
+                      {"components", s.components},
+                      {"largest_component", s.largest_component},
+                      {"periodic", s.periodic},
+                      {"filling_factor", s.filling_factor},
+                      {"mean_coordination", s.mean_coordination},
+                      {"coordination_histogram", s.coordination_histogram},
+                      {"mass_kg", static_cast<double>(s.monomers) * c.m1_kg}};
+  if (s.periodic) {
+    j["cell_side_r1"] = s.cell_side / r1;
+    j["cell_side_m"] = s.cell_side * m;
+    j["filling_factor_definition"] = "N (4 pi / 3) r1^3 / L^3";
+  } else {
+    j["radius_r1"] = s.radius_outer / r1;
+    j["radius_m"] = s.radius_outer * m;
+    j["radius_definition"] = "max |x_i - x_cm| + r1";
+    j["radius_of_gyration_r1"] = s.radius_gyration / r1;
+    j["radius_of_gyration_m"] = s.radius_gyration * m;
+    j["characteristic_radius_r1"] = s.radius_characteristic / r1;
+    j["filling_factor_definition"] = "N (r1 / R_c)^3, R_c = sqrt(5/3) R_g";
+    j["filling_factor_outer"] = s.filling_factor_outer;
+  }
+  return j;
+}
+
+AggregateFile read_input(const std::string& path) { return read_aggregate_file(path); }
+
+}  // namespace dustagg::cli

@@ -1,0 +1,49 @@
+#pragma once
+// Pieces shared by the preparation subcommands (bcca, cpe, compress, sphere, relax, info, export):
+// relaxation options, a throttled progress line on stderr, and the aggregate summary as JSON.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "dustagg/build/aggregate_stats.hpp"
+#include "dustagg/build/relax.hpp"
+#include "dustagg/io/aggregate_file.hpp"
+
+namespace dustagg::cli {
+
+// --relax-* options of PHYSICS.md 6.6 (A19) and --relax-fast for tests.
+struct RelaxArgs {
+  bool fast = false;
+  double stable = -1, min = -1, max = -1, ke = -1;  // < 0: the default (or --relax-fast's)
+  void add_to(CLI::App& cmd);
+  RelaxOptions resolve() const;
+};
+nlohmann::json relax_options_json(const RelaxOptions& o);
+nlohmann::json relax_report_json(const RelaxReport& r);
+
+// One status line on stderr: rewritten in place on a terminal (at most once a second), a new
+// line every 30 s otherwise (log files).
+class ProgressLine {
+ public:
+  explicit ProgressLine(std::string name);
+  void update(const std::string& text, bool force = false);
+  void finish();
+  double elapsed_s() const;
+
+ private:
+  std::string name_;
+  bool tty_;
+  bool dirty_ = false;
+  std::chrono::steady_clock::time_point start_, last_;
+};
+std::string format_duration(double seconds);
+
+// The `info` summary: sizes in r1 and metres, filling factor, coordination histogram.
+nlohmann::json stats_json(const AggregateStats& s, const MaterialConstants& c);
+
+// Reads an aggregate file (InputError on any problem) and returns it.
+AggregateFile read_input(const std::string& path);
+
+}  // namespace dustagg::cli

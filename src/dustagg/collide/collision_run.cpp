@@ -1,0 +1,477 @@
+#include "dustagg/collide/collision_run.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dustagg/build/random.hpp"
+#include "dustagg/collide/energetics.hpp"
+#include "dustagg/collide/outcome.hpp"
+#include "dustagg/collide/phases.hpp"
+#include "dustagg/collide/two_body.hpp"
+#include "dustagg/engine/checkpoint.hpp"
+#include "dustagg/io/atomic_file.hpp"
+#include "dustagg/io/input_error.hpp"
+#include "dustagg/io/manifest.hpp"
+#include "dustagg/io/vtk.hpp"
+
+namespace fs = std::filesystem;
+
+namespace dustagg {
+
+namespace {
+
+constexpr const char* kCheckpointMagic = "DUSTAGG-COLLISION-CHECKPOINT-1\n";
+constexpr double kSeparatedFor = 1e3;  // t_c without mutual contact before an early stop (A2)
+
+// Time-series columns, code units in memory; converted to SI when written.
+enum Col { T, DELTA, DDELTA, KAGG, UN, EKIN, EEL, EDIS, EDN, EDS, EDR, EDT, ECREATE, ETOT, NC, NCB, NCOL };
+
+struct RunState {
+  double t_end = 0, t_footnote = 0;
+  int64_t n_steps = 0, sample_every = 1;
+  double K_ini = 0, U0 = 0, E0 = 0;
+  std::vector<std::array<double, NCOL>> rows;
+  PhaseTracker tracker;
+  bool footnote_done = false;
+  double f_gro_footnote = 0;
+  int64_t n_largest_footnote = 0;
+  double t_last_between = -1;  // last sample time with contacts between the bodies
+  bool ended_early = false;
+  std::vector<PvdEntry> snapshots;
+  double wall_s = 0;
+  std::vector<Vec3> x0;
+  std::vector<ChannelEnergy> at_contact, at_mc, at_K;
+};
+
+uint64_t file_hash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  uint64_t h = 1469598103934665603ull;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    for (std::streamsize k = 0; k < in.gcount(); ++k) { h ^= static_cast<unsigned char>(buf[k]); h *= 1099511628211ull; }
+  }
+  return h;
+}
+
+nlohmann::json tracker_json(const PhaseTracker& p) {
+  return {p.t_contact_, p.t_mc_, p.t_K_, p.t_ret_, p.delta_max_, p.K_max_};
+}
+PhaseTracker tracker_from(const nlohmann::json& j) {
+  PhaseTracker p;
+  p.t_contact_ = j[0]; p.t_mc_ = j[1]; p.t_K_ = j[2]; p.t_ret_ = j[3]; p.delta_max_ = j[4]; p.K_max_ = j[5];
+  return p;
+}
+
+template <class T>
+void put_vec(std::ostream& o, const std::vector<T>& v) {
+  const uint64_t n = v.size();
+  o.write(reinterpret_cast<const char*>(&n), 8);
+  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
+}
+template <class T>
+void get_vec(std::istream& i, std::vector<T>& v) {
+  uint64_t n = 0;
+  if (!i.read(reinterpret_cast<char*>(&n), 8) || n > (1ull << 32)) throw std::runtime_error("truncated checkpoint");
+  v.resize(n);
+  if (!i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))))
+    throw std::runtime_error("truncated checkpoint");
+}
+
+void write_checkpoint(const std::string& path, const nlohmann::json& identity, const RunState& st, const System& sys) {
+  nlohmann::json j = {{"identity", identity},      {"t_end", st.t_end},
+                      {"t_footnote", st.t_footnote}, {"n_steps", st.n_steps},
+                      {"sample_every", st.sample_every}, {"K_ini", st.K_ini},
+                      {"U0", st.U0},                {"E0", st.E0},
+                      {"rows", st.rows},            {"tracker", tracker_json(st.tracker)},
+                      {"footnote_done", st.footnote_done}, {"f_gro_footnote", st.f_gro_footnote},
+                      {"n_largest_footnote", st.n_largest_footnote}, {"t_last_between", st.t_last_between},
+                      {"wall_s", st.wall_s}};
+  nlohmann::json snaps = nlohmann::json::array();
+  for (const auto& e : st.snapshots) snaps.push_back({e.time_s, e.file});
+  j["snapshots"] = snaps;
+  const std::string header = j.dump();
+  write_atomically(path, [&](std::ostream& o) {
+    o << kCheckpointMagic;
+    const uint64_t len = header.size();
+    o.write(reinterpret_cast<const char*>(&len), 8);
+    o << header;
+    write_state(o, sys);
+    put_vec(o, st.x0); put_vec(o, st.at_contact); put_vec(o, st.at_mc); put_vec(o, st.at_K);
+  }, true);
+}
+
+bool read_checkpoint(const std::string& path, nlohmann::json& identity, RunState& st, System& sys) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::string magic(std::strlen(kCheckpointMagic), '\0');
+  if (!in.read(magic.data(), static_cast<std::streamsize>(magic.size())) || magic != kCheckpointMagic)
+    throw InputError(path, "not a collision checkpoint");
+  uint64_t len = 0;
+  in.read(reinterpret_cast<char*>(&len), 8);
+  std::string header(len, '\0');
+  if (!in.read(header.data(), static_cast<std::streamsize>(len))) throw InputError(path, "truncated checkpoint");
+  const auto j = nlohmann::json::parse(header);
+  identity = j.at("identity");
+  st.t_end = j.at("t_end"); st.t_footnote = j.at("t_footnote"); st.n_steps = j.at("n_steps");
+  st.sample_every = j.at("sample_every"); st.K_ini = j.at("K_ini"); st.U0 = j.at("U0"); st.E0 = j.at("E0");
+  st.rows = j.at("rows").get<std::vector<std::array<double, NCOL>>>();
+  st.tracker = tracker_from(j.at("tracker"));
+  st.footnote_done = j.at("footnote_done"); st.f_gro_footnote = j.at("f_gro_footnote");
+  st.n_largest_footnote = j.at("n_largest_footnote"); st.t_last_between = j.at("t_last_between");
+  st.wall_s = j.at("wall_s");
+  for (const auto& e : j.at("snapshots")) st.snapshots.push_back({e[0].get<double>(), e[1].get<std::string>()});
+  try {
+    sys = read_state(in);
+  } catch (const std::exception& e) {
+    throw InputError(path, e.what());
+  }
+  get_vec(in, st.x0); get_vec(in, st.at_contact); get_vec(in, st.at_mc); get_vec(in, st.at_K);
+  return true;
+}
+
+std::vector<ChannelEnergy> difference(const std::vector<ChannelEnergy>& a, const std::vector<ChannelEnergy>& b) {
+  std::vector<ChannelEnergy> d(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    d[i] = a[i];
+    if (i < b.size()) d[i] += b[i].scaled(-1.0);
+  }
+  return d;
+}
+
+// Per-monomer arrays of a phase map: the three friction channels and the dominant one (1 slide,
+// 2 roll, 3 twist; 0 where nothing was dissipated).
+void add_phase_arrays(std::vector<ScalarArray>& out, const std::string& phase, const std::vector<ChannelEnergy>& d,
+                      double unit) {
+  ScalarArray s{"dis_" + phase + "_slide_J", {}}, r{"dis_" + phase + "_roll_J", {}}, t{"dis_" + phase + "_twist_J", {}},
+      n{"dis_" + phase + "_normal_J", {}}, dom{"dominant_" + phase, {}};
+  for (const ChannelEnergy& e : d) {
+    s.values.push_back(e.slide * unit); r.values.push_back(e.roll * unit); t.values.push_back(e.twist * unit);
+    n.values.push_back(e.normal * unit);
+    int k = 0;
+    double best = 0;
+    if (e.slide > best) { best = e.slide; k = 1; }
+    if (e.roll > best) { best = e.roll; k = 2; }
+    if (e.twist > best) { k = 3; }
+    dom.values.push_back(k);
+  }
+  out.push_back(n); out.push_back(s); out.push_back(r); out.push_back(t); out.push_back(dom);
+}
+
+std::size_t row_at(const std::vector<std::array<double, NCOL>>& rows, double t) {
+  for (std::size_t k = 0; k < rows.size(); ++k) if (rows[k][T] >= t) return k;
+  return rows.empty() ? 0 : rows.size() - 1;
+}
+
+void write_timeseries(const std::string& path, const RunState& st, const MaterialConstants& c) {
+  const double E = c.E_unit_J, Lm = c.delta_c_m, V = c.v_unit_m_s, ts = c.t_c_s;
+  const bool have_mc = st.tracker.contacted();
+  const double edis_mc = have_mc ? st.rows[row_at(st.rows, st.tracker.t_mc_)][EDIS] : 0;
+  std::ostringstream o;
+  o << "t_s,delta_agg_m,ddelta_agg_m_per_s,K_agg_J,Delta_U_J,E_kin_J,E_elastic_J,E_dis_J,E_dis_normal_J,E_dis_slide_J,"
+       "E_dis_roll_J,E_dis_twist_J,E_dis_pull_J,E_create_J,E_total_J,contacts,contacts_between,U_bind_J\n";
+  for (const auto& r : st.rows) {
+    const double pull = (have_mc && r[T] >= st.tracker.t_mc_) ? (r[EDIS] - edis_mc) * E : 0.0;
+    o << fmt::format("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{},{},{:.9e}\n",
+                     r[T] * ts, r[DELTA] * Lm, r[DDELTA] * V, r[KAGG] * E, (r[UN] - st.U0) * E, r[EKIN] * E, r[EEL] * E,
+                     r[EDIS] * E, r[EDN] * E, r[EDS] * E, r[EDR] * E, r[EDT] * E, pull, r[ECREATE] * E, r[ETOT] * E,
+                     static_cast<int64_t>(r[NC]), static_cast<int64_t>(r[NCB]), r[NCB] * c.E_break * E);
+  }
+  write_text_atomically(path, o.str());
+}
+
+std::string eta_string(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  const long v = static_cast<long>(s);
+  return fmt::format("{}h{:02}m{:02}s", v / 3600, (v / 60) % 60, v % 60);
+}
+
+}  // namespace
+
+nlohmann::json collision_identity(const CollisionConfig& cfg, const CollisionInputs& in) {
+  return {{"v_imp_m_s", cfg.v_imp_m_s},
+          {"seed", cfg.seed},
+          {"dt_tc", cfg.dt},
+          {"end_coefficient", cfg.end_coefficient},
+          {"footnote_factor", cfg.footnote_factor},
+          {"impact_parameter_r1", cfg.impact_parameter_r1},
+          {"gap_r1", cfg.gap_r1},
+          {"radius_r1", cfg.radius_r1},
+          {"sample_every", cfg.sample_every},
+          {"snapshot_every", cfg.snapshot_every},
+          {"stop_when_separated", cfg.stop_when_separated},
+          {"input_a", {{"path", in.path_a}, {"fnv64", fmt::format("{:016x}", file_hash(in.path_a))}}},
+          {"input_b", {{"path", in.path_b}, {"fnv64", fmt::format("{:016x}", file_hash(in.path_b))}}}};
+}
+
+RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, const std::string& dir,
+                        const std::atomic<bool>& stop_requested) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const MaterialConstants mc = derive_constants(in.a.material);
+  const nlohmann::json identity = collision_identity(cfg, in);
+  fs::create_directories(fs::path(dir) / "snapshots");
+  const std::string ckpt = (fs::path(dir) / "checkpoint.bin").string();
+
+  RunState st;
+  System sys;
+  const std::size_t n1 = in.a.agg.size(), n2 = in.b.agg.size();
+  double R_agg = cfg.radius_r1 > 0 ? cfg.radius_r1 * mc.r1 : 0;
+  if (R_agg == 0 && in.a.properties.contains("radius_r1")) R_agg = in.a.properties["radius_r1"].get<double>() * mc.r1;
+  if (R_agg == 0) {
+    Vec3 c = center_of_mass(in.a.agg.particles);
+    for (const Vec3& x : in.a.agg.particles.x) R_agg = std::max(R_agg, norm(x - c));
+    R_agg += mc.r1;
+  }
+
+  nlohmann::json old_identity;
+  const bool resumed = fs::exists(ckpt) && read_checkpoint(ckpt, old_identity, st, sys);
+  if (resumed) {
+    if (old_identity != identity)
+      throw InputError(dir, "holds a checkpoint of a different run (other inputs or options); use --force to start over");
+    if (cfg.progress) fmt::print(stderr, "resuming at t = {:.4g} us (step {})\n", sys.time() * mc.t_c_s * 1e6, sys.step_count());
+  } else {
+    // Independent random orientations of the two bodies (PHYSICS.md 7, A8), from the run seed.
+    Rng rng(cfg.seed);
+    Aggregate a = in.a.agg, b = in.b.agg;
+    rotate_rigidly(a, random_rotation(rng));
+    rotate_rigidly(b, random_rotation(rng));
+    TwoBodyOptions tb;
+    tb.v_rel = cfg.v_imp_m_s / mc.v_unit_m_s;
+    tb.gap = cfg.gap_r1 * mc.r1;
+    tb.impact_parameter = cfg.impact_parameter_r1 * mc.r1;
+    Aggregate both = place_two_bodies(std::move(a), std::move(b), tb, mc.r1);
+    for (auto& w : both.particles.omega) w = {};
+    ContactParams params = ContactParams::from(mc);
+    params.damping = 0;  // no damping in collisions (PHYSICS.md 4)
+    sys = make_system(std::move(both), params, cfg.dt);
+    st.t_end = cfg.end_coefficient * (R_agg / mc.r1) / cfg.v_imp_m_s;
+    st.t_footnote = st.t_end / cfg.footnote_factor;
+    st.n_steps = static_cast<int64_t>(std::ceil(st.t_end / cfg.dt));
+    st.sample_every = cfg.sample_every > 0 ? cfg.sample_every : std::max<int64_t>(1, st.n_steps / 2000);
+    const EnergyBooks b0 = sys.energy();
+    st.K_ini = 0.25 * (2.0 * n1 * n2 / static_cast<double>(n1 + n2)) * tb.v_rel * tb.v_rel;
+    st.U0 = b0.elastic.normal;
+    st.E0 = b0.total();
+    st.x0 = sys.particles().x;
+  }
+  const BodyMasses bm = body_masses(sys, R_agg);
+  const Aggregate initial_view = extract_aggregate(sys);
+  if (!resumed) {
+    write_vtp((fs::path(dir) / "snapshots" / "initial.vtp").string(), initial_view, mc);
+    st.snapshots.push_back({0.0, "snapshots/initial.vtp"});
+  }
+
+  Aggregate mc_copy;
+  bool mc_copy_valid = false, mc_written = false;
+  auto write_mc_snapshot = [&] {
+    if (!mc_copy_valid || mc_written) return;
+    write_vtp((fs::path(dir) / "snapshots" / "max_compression.vtp").string(), mc_copy, mc);
+    mc_written = true;
+  };
+  auto sample = [&] {
+    ScopedTimer timer(sys.timers().analysis);
+    const EnergySample s = sample_energetics(sys, bm);
+    std::array<double, NCOL> r{};
+    r[T] = s.t; r[DELTA] = s.delta_agg; r[DDELTA] = s.ddelta_agg; r[KAGG] = s.K_agg; r[UN] = s.U_normal;
+    r[EKIN] = s.books.kinetic(); r[EEL] = s.books.elastic.total(); r[EDIS] = s.books.dissipated.total();
+    r[EDN] = s.books.dissipated.normal; r[EDS] = s.books.dissipated.slide; r[EDR] = s.books.dissipated.roll;
+    r[EDT] = s.books.dissipated.twist; r[ECREATE] = s.books.created; r[ETOT] = s.books.total();
+    r[NC] = static_cast<double>(s.contacts); r[NCB] = static_cast<double>(s.contacts_between);
+    st.rows.push_back(r);
+    if (s.contacts_between > 0) st.t_last_between = s.t;
+    switch (st.tracker.feed(s.t, s.delta_agg, s.ddelta_agg, s.K_agg, s.contacts_between)) {
+      case PhaseEvent::Contact: st.at_contact = sys.particle_dissipation(); st.at_mc = st.at_contact; break;
+      case PhaseEvent::NewMaxCompression:
+        st.at_mc = sys.particle_dissipation();
+        mc_copy = extract_aggregate(sys); mc_copy_valid = true; mc_written = false;
+        break;
+      case PhaseEvent::NewMaxPullK: st.at_K = sys.particle_dissipation(); break;
+      case PhaseEvent::Return: write_mc_snapshot(); break;
+      case PhaseEvent::None: break;
+    }
+  };
+  if (!resumed) sample();
+
+  auto t_last_ckpt = std::chrono::steady_clock::now(), t_last_progress = t_last_ckpt;
+  const int64_t step0 = sys.step_count();
+  const bool tty = ::isatty(2);
+  auto checkpoint = [&] {
+    ScopedTimer timer(sys.timers().output);
+    const auto now = std::chrono::steady_clock::now();
+    const double wall = st.wall_s + std::chrono::duration<double>(now - wall0).count();
+    RunState copy_wall = st;
+    copy_wall.wall_s = wall;
+    write_checkpoint(ckpt, identity, copy_wall, sys);
+    write_mc_snapshot();
+    write_timeseries((fs::path(dir) / "timeseries.csv").string(), st, mc);
+    t_last_ckpt = now;
+  };
+
+  while (sys.step_count() < st.n_steps) {
+    if (stop_requested.load()) {
+      checkpoint();
+      if (cfg.progress) fmt::print(stderr, "\ninterrupted at step {}: checkpoint written; rerun the same command to resume\n", sys.step_count());
+      return RunStatus::Interrupted;
+    }
+    sys.step();
+    const int64_t k = sys.step_count();
+    if (k % st.sample_every == 0 || k == st.n_steps) sample();
+    if (cfg.snapshot_every > 0 && k % cfg.snapshot_every == 0) {
+      const std::string name = fmt::format("snapshots/step_{:09d}.vtp", k);
+      write_vtp((fs::path(dir) / name).string(), extract_aggregate(sys), mc);
+      st.snapshots.push_back({sys.time() * mc.t_c_s, name});
+    }
+    if (!st.footnote_done && sys.time() >= st.t_footnote) {
+      const Outcome o = measure_outcome(sys, n1, n2);
+      st.footnote_done = true;
+      st.f_gro_footnote = o.f_gro;
+      st.n_largest_footnote = static_cast<int64_t>(o.n_largest);
+    }
+    if (cfg.stop_when_separated && st.tracker.contacted() && st.t_last_between >= 0 &&
+        sys.time() - st.t_last_between > kSeparatedFor && !st.rows.empty() && st.rows.back()[DDELTA] < 0 &&
+        st.rows.back()[NCB] == 0) {
+      st.ended_early = true;
+      if (k % st.sample_every != 0) sample();
+      break;
+    }
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - t_last_ckpt).count() > cfg.checkpoint_every_s) checkpoint();
+    if (cfg.progress && std::chrono::duration<double>(now - t_last_progress).count() > (tty ? 1.0 : 30.0)) {
+      t_last_progress = now;
+      const double el = std::chrono::duration<double>(now - wall0).count();
+      const double rate = static_cast<double>(k - step0) / el;
+      fmt::print(stderr, "{}t = {:.4g} / {:.4g} us ({:.1f}%), {:.0f} steps/s, ETA {}{}", tty ? "\r" : "",
+                 sys.time() * mc.t_c_s * 1e6, st.t_end * mc.t_c_s * 1e6, 100.0 * k / st.n_steps, rate,
+                 eta_string((st.n_steps - k) / rate), tty ? "   " : "\n");
+    }
+  }
+  if (cfg.progress && tty) fmt::print(stderr, "\n");
+  write_mc_snapshot();
+
+  // Final outputs.
+  const Outcome out = measure_outcome(sys, n1, n2);
+  if (!st.footnote_done) { st.f_gro_footnote = out.f_gro; st.n_largest_footnote = static_cast<int64_t>(out.n_largest); }
+  const std::vector<ChannelEnergy> final_dis = sys.particle_dissipation();
+  std::vector<ScalarArray> maps;
+  const bool have_phases = st.tracker.contacted();
+  if (have_phases) {
+    add_phase_arrays(maps, "compression", difference(st.at_mc, st.at_contact), mc.E_unit_J);
+    add_phase_arrays(maps, "stretching", difference(final_dis, st.at_K.empty() ? st.at_mc : st.at_K), mc.E_unit_J);
+  }
+  const Aggregate final_view = extract_aggregate(sys);
+  write_vtp((fs::path(dir) / "snapshots" / "final.vtp").string(), final_view, mc, maps);
+  if (mc_copy_valid || fs::exists(fs::path(dir) / "snapshots" / "max_compression.vtp"))
+    st.snapshots.push_back({st.tracker.t_mc_ * mc.t_c_s, "snapshots/max_compression.vtp"});
+  st.snapshots.push_back({sys.time() * mc.t_c_s, "snapshots/final.vtp"});
+  std::sort(st.snapshots.begin(), st.snapshots.end(), [](const PvdEntry& a, const PvdEntry& b) { return a.time_s < b.time_s; });
+  write_pvd((fs::path(dir) / "collision.pvd").string(), st.snapshots);
+  write_timeseries((fs::path(dir) / "timeseries.csv").string(), st, mc);
+  if (have_phases) {
+    std::ostringstream o;
+    o << "id,body,x0_m,y0_m,z0_m";
+    for (const char* ph : {"compression", "stretching"})
+      for (const char* ch : {"normal", "slide", "roll", "twist"}) o << ",dis_" << ph << "_" << ch << "_J";
+    o << "\n";
+    const auto comp = difference(st.at_mc, st.at_contact);
+    const auto str = difference(final_dis, st.at_K.empty() ? st.at_mc : st.at_K);
+    for (std::size_t i = 0; i < sys.particles().size(); ++i) {
+      const Vec3 x = st.x0[i] * mc.delta_c_m;
+      o << fmt::format("{},{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", sys.particles().id[i],
+                       static_cast<int>(sys.particles().body[i]), x.x, x.y, x.z, comp[i].normal * mc.E_unit_J,
+                       comp[i].slide * mc.E_unit_J, comp[i].roll * mc.E_unit_J, comp[i].twist * mc.E_unit_J,
+                       str[i].normal * mc.E_unit_J, str[i].slide * mc.E_unit_J, str[i].roll * mc.E_unit_J,
+                       str[i].twist * mc.E_unit_J);
+    }
+    write_text_atomically((fs::path(dir) / "monomer_dissipation.csv").string(), o.str());
+  }
+
+  const EnergyBooks bend = sys.energy();
+  const double E = mc.E_unit_J, ts = mc.t_c_s, K = st.K_ini;
+  nlohmann::json phases = nlohmann::json::object();
+  nlohmann::json ratios = nlohmann::json::object();
+  nlohmann::json fractions = nlohmann::json::object();
+  if (have_phases) {
+    const auto& tr = st.tracker;
+    const double t_K = tr.t_K_ >= 0 ? tr.t_K_ : tr.t_mc_;
+    const double t_ret = tr.t_ret_ >= 0 ? tr.t_ret_ : sys.time();
+    const auto& r_contact = st.rows[row_at(st.rows, tr.t_contact_)];
+    const auto& r_mc = st.rows[row_at(st.rows, tr.t_mc_)];
+    const auto& r_K = st.rows[row_at(st.rows, t_K)];
+    const auto& r_ret = st.rows[row_at(st.rows, t_ret)];
+    const auto& r_end = st.rows.back();
+    phases = {{"t_contact_s", tr.t_contact_ * ts}, {"t_max_compression_s", tr.t_mc_ * ts},
+              {"t_max_K_after_s", tr.t_K_ >= 0 ? nlohmann::json(tr.t_K_ * ts) : nlohmann::json(nullptr)},
+              {"t_return_s", tr.t_ret_ >= 0 ? nlohmann::json(tr.t_ret_ * ts) : nlohmann::json(nullptr)},
+              {"t_end_s", sys.time() * ts}};
+    const double dU_max = r_mc[UN] - st.U0;
+    ratios = {{"Delta_U_max_J", dU_max * E},
+              {"K_pull_max_J", tr.K_max_ >= 0 ? tr.K_max_ * E : 0.0},
+              {"compression_efficiency", dU_max / K},
+              {"transition_efficiency", tr.K_max_ >= 0 && dU_max != 0 ? tr.K_max_ / dU_max : 0.0},
+              {"stretching_dissipation_ratio", dU_max != 0 ? (r_ret[EDIS] - r_mc[EDIS]) / dU_max : 0.0},
+              {"U_bind_at_max_compression_J", r_mc[NCB] * mc.E_break * E},
+              {"contacts_between_at_max_compression", static_cast<int64_t>(r_mc[NCB])}};
+    auto phase_fracs = [&](const std::array<double, NCOL>& a, const std::array<double, NCOL>& b) {
+      return nlohmann::json{{"normal", (b[EDN] - a[EDN]) / K}, {"slide", (b[EDS] - a[EDS]) / K},
+                            {"roll", (b[EDR] - a[EDR]) / K}, {"twist", (b[EDT] - a[EDT]) / K},
+                            {"total", (b[EDIS] - a[EDIS]) / K}};
+    };
+    fractions = {{"compression", phase_fracs(r_contact, r_mc)}, {"transition", phase_fracs(r_mc, r_K)},
+                 {"stretching", phase_fracs(r_K, r_end)}, {"whole_run", phase_fracs(st.rows.front(), r_end)}};
+  }
+  nlohmann::json hist = nlohmann::json::array();
+  for (const auto& [size, count] : out.size_histogram) hist.push_back({{"monomers", size}, {"clusters", count}});
+  const double wall = st.wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const StepTimers& tm = sys.timers();
+  nlohmann::json cfg_json = identity;
+  nlohmann::json summary = {
+      {"inputs", {{"a", in.path_a}, {"b", in.path_b}, {"provenance_a", in.a.provenance}}},
+      {"config", cfg_json},
+      {"seed", cfg.seed},
+      {"material", material_json(in.a.material)},
+      {"constants", constants_json(mc)},
+      {"code", code_json()},
+      {"references", references_json()},
+      {"command", command_line()},
+      {"monomers", {{"body1", n1}, {"body2", n2}}},
+      {"R_agg_m", R_agg * mc.delta_c_m},
+      {"v_imp_m_per_s", cfg.v_imp_m_s},
+      {"t_end_s", st.t_end * ts},
+      {"steps", sys.step_count()},
+      {"ended_early", st.ended_early},
+      {"outcome", out.kind},
+      {"f_gro", out.f_gro},
+      {"n_largest", out.n_largest},
+      {"n_second", out.n_second},
+      {"n_clusters", out.n_clusters},
+      {"fragment_mass_distribution", hist},
+      {"f_gro_at_footnote_time", st.f_gro_footnote},
+      {"footnote_time_s", st.t_footnote * ts},
+      {"K_ini_J", K * E},
+      {"energy_error_rel", std::abs(bend.total() - st.E0) / K},
+      {"E_create_rel", bend.created / K},
+      {"energy_final_J", {{"kinetic", bend.kinetic() * E}, {"elastic", bend.elastic.total() * E},
+                          {"dissipated_normal", bend.dissipated.normal * E}, {"dissipated_slide", bend.dissipated.slide * E},
+                          {"dissipated_roll", bend.dissipated.roll * E}, {"dissipated_twist", bend.dissipated.twist * E}}},
+      {"phases", phases},
+      {"ratios", ratios},
+      {"dissipation_fractions_of_K_ini", fractions},
+      {"wall_s", wall},
+      {"particle_steps_per_s", static_cast<double>(n1 + n2) * static_cast<double>(sys.step_count() - step0) /
+                                   std::max(1e-9, wall - st.wall_s)},
+      {"timing_s", {{"neighbor", tm.neighbor}, {"contacts", tm.contacts}, {"integration", tm.integration},
+                    {"analysis", tm.analysis}, {"output", tm.output}}},
+      {"resumed", resumed},
+  };
+  write_text_atomically((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
+  fs::remove(ckpt);
+  return RunStatus::Finished;
+}
+
+}  // namespace dustagg

@@ -1,0 +1,121 @@
+// Small collisions through the full driver (issue 4): books close, momentum, sticking at low
+// speed, kill-and-resume and same-seed reproducibility of the summary.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "dustagg/build/cpe.hpp"
+#include "dustagg/collide/collision_run.hpp"
+
+namespace fs = std::filesystem;
+using namespace dustagg;
+
+namespace {
+
+std::string make_sphere_file(const std::string& name, double radius, double phi, uint64_t seed) {
+  const fs::path dir = fs::temp_directory_path() / "dustagg-test-collide";
+  fs::create_directories(dir);
+  const std::string path = (dir / name).string();
+  AggregateFile f;
+  f.material = Material::ice();
+  CpeOptions opt;
+  opt.radius_r1 = radius;
+  opt.phi = phi;
+  opt.seed = seed;
+  f.agg = build_cpe(opt, derive_constants(f.material));
+  f.properties["radius_r1"] = radius;
+  write_aggregate_file(path, f);
+  return path;
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// The physics part of a summary: everything except wall-clock facts.
+nlohmann::json physics_of(nlohmann::json s) {
+  for (const char* k : {"wall_s", "particle_steps_per_s", "timing_s", "resumed", "command"}) s.erase(k);
+  return s;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / "dustagg-test-collide" / name;
+  fs::remove_all(d);
+  return d;
+}
+
+CollisionInputs inputs_for(const std::string& path) {
+  CollisionInputs in;
+  in.path_a = in.path_b = path;
+  in.a = in.b = read_aggregate_file(path);
+  return in;
+}
+
+CollisionConfig short_config(double v) {
+  CollisionConfig c;
+  c.v_imp_m_s = v;
+  c.seed = 5;
+  c.end_coefficient = 250;  // t_end long enough to pass contact and maximum compression
+  c.progress = false;
+  return c;
+}
+
+}  // namespace
+
+TEST(Collide, SlowCollisionSticksAndBooksClose) {
+  const std::string path = make_sphere_file("s8.agg", 8, 0.5, 3);
+  const fs::path dir = fresh_dir("stick");
+  std::atomic<bool> stop{false};
+  ASSERT_EQ(run_collision(short_config(1.0), inputs_for(path), dir.string(), stop), RunStatus::Finished);
+  const auto s = read_json(dir / "summary.json");
+  EXPECT_EQ(s["outcome"], "stick");
+  EXPECT_GT(s["f_gro"].get<double>(), 0.9);
+  EXPECT_LT(s["energy_error_rel"].get<double>(), 1e-3);
+  EXPECT_TRUE(s["phases"].contains("t_contact_s"));
+  EXPECT_TRUE(fs::exists(dir / "timeseries.csv"));
+  EXPECT_TRUE(fs::exists(dir / "collision.pvd"));
+  EXPECT_TRUE(fs::exists(dir / "snapshots" / "final.vtp"));
+  EXPECT_TRUE(fs::exists(dir / "monomer_dissipation.csv"));
+  EXPECT_FALSE(fs::exists(dir / "checkpoint.bin"));
+}
+
+TEST(Collide, SameSeedSameSummaryAndResumeIsExact) {
+  const std::string path = make_sphere_file("s8b.agg", 8, 0.5, 4);
+  std::atomic<bool> stop{false};
+  const fs::path ref = fresh_dir("ref");
+  ASSERT_EQ(run_collision(short_config(3.0), inputs_for(path), ref.string(), stop), RunStatus::Finished);
+  const fs::path again = fresh_dir("again");
+  ASSERT_EQ(run_collision(short_config(3.0), inputs_for(path), again.string(), stop), RunStatus::Finished);
+  EXPECT_EQ(physics_of(read_json(ref / "summary.json")), physics_of(read_json(again / "summary.json")));
+
+  // Interrupted part-way (as by SIGINT), then resumed with the same inputs.
+  const fs::path cut = fresh_dir("cut");
+  std::atomic<bool> stop_soon{false};
+  std::thread killer([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    stop_soon.store(true);
+  });
+  const RunStatus first = run_collision(short_config(3.0), inputs_for(path), cut.string(), stop_soon);
+  killer.join();
+  ASSERT_EQ(first, RunStatus::Interrupted) << "run finished before the interrupt; make it longer";
+  ASSERT_TRUE(fs::exists(cut / "checkpoint.bin"));
+  ASSERT_FALSE(fs::exists(cut / "summary.json"));
+  ASSERT_EQ(run_collision(short_config(3.0), inputs_for(path), cut.string(), stop), RunStatus::Finished);
+  auto resumed = physics_of(read_json(cut / "summary.json"));
+  auto whole = physics_of(read_json(ref / "summary.json"));
+  EXPECT_EQ(resumed, whole);
+}
+
+TEST(Collide, CheckpointOfAnotherRunIsRefused) {
+  const std::string path = make_sphere_file("s8c.agg", 8, 0.5, 5);
+  const fs::path dir = fresh_dir("other");
+  std::atomic<bool> stop{true};  // stops at once: leaves a checkpoint
+  ASSERT_EQ(run_collision(short_config(2.0), inputs_for(path), dir.string(), stop), RunStatus::Interrupted);
+  std::atomic<bool> go{false};
+  EXPECT_THROW(run_collision(short_config(2.5), inputs_for(path), dir.string(), go), std::runtime_error);
+}

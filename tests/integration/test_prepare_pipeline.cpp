@@ -1,0 +1,94 @@
+// The preparation pipeline at CI size (oracles 16 and 17 of PHYSICS.md Section 10): a BCCA of
+// 1024 monomers compressed to phi = 0.5 at the fast rate 1e-4 / t_c, a sphere cut from the
+// tiled cell and relaxed in the fast mode. About a minute on two cores.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dustagg/build/aggregate_stats.hpp"
+#include "dustagg/build/bcca.hpp"
+#include "dustagg/build/compress.hpp"
+#include "dustagg/build/relax.hpp"
+#include "dustagg/build/sphere_cut.hpp"
+#include "dustagg/physics/material.hpp"
+
+using namespace dustagg;
+
+namespace {
+
+TEST(PreparePipeline, CompressCutAndRelax) {
+  const MaterialConstants mc = derive_constants(Material::ice());
+  const double r1 = mc.r1;
+  const BccaResult b = build_bcca({1024, 7}, r1);
+  Aggregate cell0 = make_initial_cell(b.agg, r1);
+  // 6.1: the initial box holds the aggregate without any non-bonded touching pair.
+  EXPECT_EQ(new_touching_pairs(cell0, cell0.box.L, r1), 0u);
+  EXPECT_GT(new_touching_pairs(cell0, first_image_contact_side(cell0, r1) * 0.999, r1), 0u);
+
+  CompressOptions opt;
+  opt.targets = {0.5};
+  opt.strain_rate = 1e-4;
+  CompressCallbacks cb;
+  double p_sum = 0, z_end = 0;
+  int p_rows = 0;
+  Aggregate cell;
+  cb.log = [&](const CompressRow& r) {
+    if (r.phi > 0.49) { p_sum += r.pressure; ++p_rows; }
+  };
+  cb.snapshot = [&](double, const System& sys) {
+    cell = extract_aggregate(sys);
+    z_end = 2.0 * sys.contacts().size() / sys.particles().size();
+  };
+  compress_cell(cell0, ContactParams::from(mc), opt, cb);
+  ASSERT_TRUE(cell.box.periodic);
+  // Oracle 16: phi(L) exact, the cell side of 6.5 scaled to 1024 monomers, coordination
+  // within 0.3 of Arakawa et al. (2019), pressure within a factor 2 of P_comp.
+  EXPECT_NEAR(cell_filling_factor(cell.size(), cell.box.L, r1), 0.5, 1e-12);
+  EXPECT_NEAR(cell.box.L / r1, 51.58 * std::cbrt(1024.0 / 16384.0), 0.01);
+  EXPECT_NEAR(z_end, arakawa_coordination(0.5), 0.3);
+  ASSERT_GT(p_rows, 0);
+  const double p = p_sum / p_rows * mc.stress_unit_Pa, pc = compressive_strength(0.5, mc.E_roll_J, r1 * mc.delta_c_m);
+  EXPECT_GT(p, pc / 2);
+  EXPECT_LT(p, pc * 2);
+  std::size_t ncomp = 0;
+  component_labels(cell.size(), cell.contacts, &ncomp);
+  RecordProperty("cell_mean_coordination", std::to_string(z_end));
+  RecordProperty("cell_pressure_over_pcomp", std::to_string(p / pc));
+
+  // Oracle 17: the cut sphere holds phi (R/r1)^3 monomers within 3%.
+  SphereCutOptions so;
+  so.radius_r1 = 15;
+  so.seed = 1;
+  SphereCutResult cut = cut_sphere(cell, so, r1);
+  const double nominal = 0.5 * std::pow(so.radius_r1, 3);
+  EXPECT_NEAR(cut.agg.size() / nominal, 1.0, 0.03) << cut.agg.size() << " monomers, nominal " << nominal;
+  const AggregateStats before = compute_stats(cut.agg, r1);
+  EXPECT_EQ(before.components, 1u);
+  EXPECT_NEAR(before.filling_factor, 0.5, 0.05);  // R_c = sqrt(5/3) R_g recovers the cut radius
+
+  // Relaxation ends with a constant contact count and keeps the mass. The cut releases the
+  // cell's confining pressure (~P_comp): the sphere springs back by ~2.3% in R_g at every radius
+  // we measured (R = 10, 15, 20 r1; docs/preparation.md) and loses ~13% of its contacts, which is
+  // more than "negligible" (PHYSICS.md 6.6). The bound below pins that measured behaviour.
+  Aggregate sphere = cut.agg;
+  const RelaxReport rep = relax_aggregate(sphere, ContactParams::from(mc), RelaxOptions::fast());
+  const AggregateStats after = compute_stats(sphere, r1);
+  EXPECT_TRUE(rep.converged);
+  EXPECT_GE(static_cast<double>(rep.monomers_after), 0.99 * static_cast<double>(rep.monomers_before));
+  EXPECT_NEAR(after.radius_gyration / before.radius_gyration, 1.0, 0.05);
+  EXPECT_LT(after.mean_coordination, before.mean_coordination);  // contacts separate (6.6)
+  EXPECT_EQ(after.components, 1u);
+  RecordProperty("relax_rg_change", std::to_string(after.radius_gyration / before.radius_gyration - 1));
+  RecordProperty("relax_outer_radius_change", std::to_string(after.radius_outer / before.radius_outer - 1));
+  // Rigid motion removed.
+  Vec3 p_tot, l_tot;
+  const Vec3 c = center_of_mass(sphere.particles);
+  for (std::size_t i = 0; i < sphere.size(); ++i) {
+    p_tot += sphere.particles.v[i];
+    l_tot += cross(sphere.particles.x[i] - c, sphere.particles.v[i]) + mc.I1 * sphere.particles.omega[i];
+  }
+  EXPECT_LT(norm(p_tot), 1e-9 * sphere.size());
+  EXPECT_LT(norm(l_tot), 1e-6 * sphere.size() * r1);
+}
+
+}  // namespace

@@ -1,0 +1,122 @@
+// Determinism of the engine: a run continued from a checkpoint (write_state/read_state) and runs on
+// different OpenMP thread counts are bit-for-bit identical to the straight run. The scenario is a
+// friction-on collision of two 64-monomer aggregates at 5 m/s, so that contacts are made and
+// pointers slip during the run (and after the restart point).
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <sstream>
+#include <string>
+
+#include "dustagg/collide/two_body.hpp"
+#include "dustagg/engine/checkpoint.hpp"
+#include "helpers.hpp"
+
+namespace {
+
+using namespace dustagg;
+using dustagg::tsupport::ScopedThreads;
+
+System collision(double dt) {
+  const auto& mc = tsupport::ice_constants();
+  Aggregate a = tsupport::clean_bcca(6, 11, tsupport::equilibrium_bond(), 3.0);
+  Aggregate b = tsupport::clean_bcca(6, 23, tsupport::equilibrium_bond(), 3.0);
+  Rng rng(8);
+  rotate_rigidly(a, random_rotation(rng));
+  rotate_rigidly(b, random_rotation(rng));
+  TwoBodyOptions opt;
+  opt.v_rel = 5.0 / mc.v_unit_m_s;
+  opt.gap = 2.0;  // touching within a few steps
+  return make_system(place_two_bodies(std::move(a), std::move(b), opt, mc.r1), tsupport::ice_params(), dt);
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+bool same_bits(const ChannelEnergy& a, const ChannelEnergy& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+void expect_bitwise_equal(const System& a, const System& b) {
+  EXPECT_EQ(a.step_count(), b.step_count());
+  EXPECT_EQ(std::memcmp(&a.params(), &b.params(), sizeof(ContactParams)), 0);
+  const double ta = a.time(), tb = b.time();
+  EXPECT_EQ(std::memcmp(&ta, &tb, sizeof ta), 0) << ta << " vs " << tb;
+  EXPECT_TRUE(same_bits(a.particles().x, b.particles().x)) << "positions";
+  EXPECT_TRUE(same_bits(a.particles().v, b.particles().v)) << "velocities";
+  EXPECT_TRUE(same_bits(a.particles().omega, b.particles().omega)) << "spins";
+  EXPECT_TRUE(same_bits(a.particles().force, b.particles().force)) << "forces";
+  EXPECT_TRUE(same_bits(a.particles().torque, b.particles().torque)) << "torques";
+  EXPECT_TRUE(same_bits(a.contacts().pair, b.contacts().pair)) << "contact pairs";
+  ASSERT_EQ(a.contacts().size(), b.contacts().size());
+  for (std::size_t c = 0; c < a.contacts().size(); ++c) {
+    const ContactState &sa = a.contacts().state[c], &sb = b.contacts().state[c];
+    ASSERT_TRUE(sa.n1 == sb.n1 && sa.n2 == sb.n2 && sa.nc_prev == sb.nc_prev &&
+                std::memcmp(&sa.phi, &sb.phi, sizeof sa.phi) == 0)
+        << "contact state " << c;
+    ASSERT_TRUE(same_bits(a.contacts().dissipated[c], b.contacts().dissipated[c])) << "contact books " << c;
+  }
+  EXPECT_TRUE(same_bits(a.broken_books(), b.broken_books()));
+  const double ca = a.created_energy(), cb = b.created_energy();
+  EXPECT_EQ(std::memcmp(&ca, &cb, sizeof ca), 0);
+}
+
+constexpr int kSteps = 2000;
+
+TEST(Restart, CheckpointContinuesBitForBit) {
+  // N steps straight vs N/2 steps, write_state, read_state into a fresh System, N/2 more.
+  ScopedThreads one(1);
+  System straight = collision(0.1);
+  straight.run(kSteps / 2);
+  const std::size_t contacts_mid = straight.contacts().size();
+  const double created_mid = straight.created_energy();
+  std::stringstream file(std::ios::in | std::ios::out | std::ios::binary);
+  write_state(file, straight);
+  straight.run(kSteps / 2);
+  // The second half must exercise contact creation, or the restart of the neighbour bookkeeping goes
+  // untested.
+  ASSERT_NE(straight.created_energy(), created_mid) << "no contact made after the checkpoint";
+  ASSERT_NE(straight.contacts().size(), contacts_mid);
+
+  System resumed = read_state(file);
+  EXPECT_EQ(resumed.step_count(), kSteps / 2);
+  // A freshly read state writes back to the same bytes.
+  std::stringstream again(std::ios::in | std::ios::out | std::ios::binary);
+  write_state(again, resumed);
+  EXPECT_EQ(again.str(), file.str());
+  resumed.run(kSteps / 2);
+  expect_bitwise_equal(straight, resumed);
+}
+
+TEST(Restart, RejectsCorruptState) {
+  // read_state names what is wrong instead of reading garbage.
+  ScopedThreads one(1);
+  System sys = collision(0.1);
+  std::stringstream file(std::ios::in | std::ios::out | std::ios::binary);
+  write_state(file, sys);
+  const std::string bytes = file.str();
+  std::stringstream truncated(bytes.substr(0, bytes.size() / 2), std::ios::in | std::ios::binary);
+  EXPECT_THROW(read_state(truncated), std::runtime_error);
+  std::string bad = bytes;
+  bad[0] = 'X';
+  std::stringstream bad_magic(bad, std::ios::in | std::ios::binary);
+  EXPECT_THROW(read_state(bad_magic), std::runtime_error);
+}
+
+TEST(Threads, ResultsDoNotDependOnThreadCount) {
+  // omp_set_num_threads(1) vs (2): bitwise identical. 300 steps: the bodies are in contact and
+  // pointers slip; kept short because a 2-thread team is slow on a loaded 2-core machine.
+  auto run_with = [](int threads) {
+    ScopedThreads t(threads);
+    System sys = collision(0.1);
+    sys.run(300);
+    return sys;
+  };
+  const System one = run_with(1);
+  ASSERT_GT(one.contacts().size(), 126u);  // a contact between the bodies exists
+  ASSERT_GT(one.energy().dissipated.roll, 0.0);  // and pointers have slipped
+  ASSERT_GT(one.created_energy(), 0.0);
+  const System two = run_with(2);
+  expect_bitwise_equal(one, two);
+}
+
+}  // namespace
