@@ -6,6 +6,7 @@
 #include <unordered_set>
 
 #include "dustagg/build/aggregate_stats.hpp"
+#include "dustagg/build/first_contact.hpp"
 
 namespace dustagg {
 
@@ -131,20 +132,29 @@ Aggregate make_initial_cell(const Aggregate& agg, double r1) {
 }
 
 double first_image_contact_side(const Aggregate& cell, double r1) {
-  TouchCounter touching(cell, r1);
-  double hi = cell.box.L;
-  if (touching(hi) > 0) return hi;  // already touching: nothing to skip
-  // A pair (i, j, s) touches while |x_i - x_j - L s| < 2 r1, a window of width >= 4 r1 / |s| in
-  // L; steps of r1 / 4 cannot jump over one for |s| <= 15. Stop at 4 r1 (minimum image limit).
-  const double step = 0.25 * r1;
-  double lo = hi - step;
-  while (lo > 4 * r1 && touching(lo) == 0) { hi = lo; lo -= step; }
-  if (lo <= 4 * r1) return hi;
-  while (hi - lo > 1e-6 * hi) {
-    const double mid = 0.5 * (lo + hi);
-    (touching(mid) == 0 ? hi : lo) = mid;
-  }
-  return hi;
+  const double L0 = cell.box.L;
+  if (new_touching_pairs(cell, L0, r1) > 0) return L0;  // already touching: nothing to skip
+  // As L falls from L0 the image of the aggregate displaced by L s moves rigidly along -s: a
+  // ballistic approach, solved exactly by the first-contact search of PHYSICS.md 5.2 (B = the
+  // image at L0, e = -s/|s|, travel tau, so L = L0 - tau/|s|). The first touch is the largest L
+  // over the shifts; |s_k| <= 2 covers every L above a quarter of the aggregate's extent.
+  double best = 0;
+  const std::vector<Vec3>& x = cell.particles.x;
+  std::vector<Vec3> image(x.size());
+  for (int sx = -2; sx <= 2; ++sx)
+    for (int sy = -2; sy <= 2; ++sy)
+      for (int sz = -2; sz <= 2; ++sz) {
+        const Vec3 sv(sx, sy, sz);
+        // +s and -s give the same pairs (i, j) and (j, i): keep the lexicographically positive one.
+        if (sx < 0 || (sx == 0 && (sy < 0 || (sy == 0 && sz <= 0)))) continue;
+        for (std::size_t i = 0; i < x.size(); ++i) image[i] = x[i] + L0 * sv;
+        const double len = norm(sv);
+        const auto hit = first_contact(x, image, -sv / len, r1);
+        if (hit) best = std::max(best, L0 - hit->s / len);
+      }
+  // Just above the touching side, so the first step of the dynamics makes the contact.
+  const double L1 = best * (1 + 1e-9);
+  return L1 > 4 * r1 ? std::min(L1, L0) : L0;
 }
 
 void compress_cell(Aggregate cell, const ContactParams& params, const CompressOptions& opt,

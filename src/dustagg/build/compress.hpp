@@ -55,8 +55,8 @@ struct CompressCallbacks {
 // until no non-bonded minimum-image pair touches; the aggregate is translated into [0, L0)^3.
 Aggregate make_initial_cell(const Aggregate& agg, double r1);
 
-// Largest side L <= cell.box.L (to 1e-6 relative) at which no non-bonded pair touches, found by
-// scanning down in steps of r1/4 (smaller than any pair's touching window) and bisecting.
+// The side L <= cell.box.L at which the aggregate first touches one of its own images (just
+// above it), solved exactly as a ballistic approach per image shift (PHYSICS.md 5.2).
 double first_image_contact_side(const Aggregate& cell, double r1);
 
 // Number of pairs closer than 2 r1 in the periodic box of side L that are not contacts of cell.

@@ -17,5 +17,8 @@ void add_relax_command(CLI::App& app);
 void add_info_command(CLI::App& app);
 void add_export_command(CLI::App& app);
 void add_collide_command(CLI::App& app);
+void add_study_command(CLI::App& app);
+void add_report_command(CLI::App& app);
+void add_disk_command(CLI::App& app);
 
 }  // namespace dustagg::cli

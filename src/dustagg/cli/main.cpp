@@ -24,6 +24,9 @@ int main(int argc, char** argv) {
   dustagg::cli::add_info_command(app);
   dustagg::cli::add_export_command(app);
   dustagg::cli::add_collide_command(app);
+  dustagg::cli::add_study_command(app);
+  dustagg::cli::add_report_command(app);
+  dustagg::cli::add_disk_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -18,6 +18,12 @@ bool NeighborList::needs_rebuild(const std::vector<Vec3>& x, const Box& box) con
   return 2 * std::sqrt(max2) + lattice >= skin_;
 }
 
+bool NeighborList::needs_rebuild_after(double max_disp2, std::size_t n, const Box& box) const {
+  if (!valid_ || n != x_ref_.size()) return true;
+  const double lattice = box.periodic ? std::sqrt(3.0) * std::abs(box.L - L_ref_) : 0.0;
+  return 2 * std::sqrt(max_disp2) + lattice >= skin_;
+}
+
 namespace {
 struct Grid {
   int n[3] = {1, 1, 1};

@@ -21,6 +21,12 @@ class NeighborList {
   bool needs_rebuild(const std::vector<Vec3>& x, const Box& box) const;
   void build(const std::vector<Vec3>& x, const Box& box);
   void invalidate() { valid_ = false; }
+  bool valid() const { return valid_; }
+  // Positions at the last build (for the displacement check fused into the integrator).
+  const std::vector<Vec3>& reference_positions() const { return x_ref_; }
+  // needs_rebuild given the largest squared displacement since the last build (minimum image),
+  // computed by the caller for the n particles.
+  bool needs_rebuild_after(double max_disp2, std::size_t n, const Box& box) const;
 
   std::size_t begin(std::size_t i) const { return start_[i]; }
   std::size_t end(std::size_t i) const { return start_[i + 1]; }

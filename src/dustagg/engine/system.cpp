@@ -2,7 +2,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 #include "dustagg/engine/deterministic_sum.hpp"
@@ -13,6 +15,24 @@ namespace {
 // Contacts are made at touching, with a tolerance so that exactly touching bonds of a BCCA
 // (d = 2 r1 up to round-off) count as in contact (PHYSICS.md 2.2).
 constexpr double kTouchTolerance = 1e-10;
+// Adjacency rows: at least this wide, and this much slack above the largest coordination when
+// (re)built, so that rows overflow (and force a rebuild) only rarely.
+constexpr std::size_t kMinAdjacencyWidth = 8;
+constexpr std::size_t kAdjacencySlack = 4;
+
+// [lo, hi) of thread t of nth over n items: contiguous, in thread order, so that whatever each
+// thread collects, concatenated in thread order, is in ascending item order for any team size.
+inline std::size_t part(std::size_t n, int t, int nth) {
+  return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nth);
+}
+
+// Runs body(t, nth) on a team of nth threads (nth = 1: inline, no parallel region).
+template <class F>
+void on_team(int nth, F&& body) {
+  if (nth <= 1) { body(0, 1); return; }
+#pragma omp parallel num_threads(nth)
+  body(omp_get_thread_num(), omp_get_num_threads());
+}
 }  // namespace
 
 System::System(const ContactParams& params, double dt, const Box& box) : params_(params), dt_(dt), box_(box) {
@@ -25,201 +45,383 @@ void System::set_box(double L, double Ldot) {
   box_.Ldot = Ldot;
 }
 
-ContactKinematics System::kinematics(std::size_t i, std::size_t j, const Vec3& r12, const ImageShift& s) const {
-  ContactKinematics k;
-  k.r12 = r12;
-  k.dw_old = particles_.omega[i] - particles_.omega[j];
-  k.dw_pred = omega_pred_[i] - omega_pred_[j];
-  k.v_rel_half = v_half_[i] - v_half_[j];
-  if (box_.periodic) k.v_rel_half -= box_.Ldot * Vec3(s[0], s[1], s[2]);
-  return k;
+// Small systems run on one thread: forking a team for a few hundred particles costs more than it
+// saves (kParallelMin). The results do not depend on this choice.
+int System::team_size() const {
+  return particles_.size() > kParallelMin ? std::max(1, omp_get_max_threads()) : 1;
 }
 
-void System::predict() {
+void System::prepare_scratch(int nth) {
+  if (scratch_.size() < static_cast<std::size_t>(nth)) scratch_.resize(static_cast<std::size_t>(nth));
+  for (ThreadScratch& s : scratch_) { s.broken.clear(); s.found.clear(); s.max_disp2 = 0; }
+}
+
+// Velocity-Verlet predictor (PHYSICS.md 3.1 step 1), the periodic wrap, and the largest
+// displacement since the last neighbour-list build, in one pass over the particles.
+void System::predict(int nth) {
   ScopedTimer t(timers_.integration);
   const std::size_t n = particles_.size();
   const double dt = dt_, inv_I = 1.0 / params_.I1;
+  const double hdt = 0.5 * dt, rot_m = 0.5 * dt * dt * inv_I, spin_m = dt * inv_I;
   Vec3* x = particles_.x.data();
-  const Vec3* v = particles_.v.data();
+  Vec3* v = particles_.v.data();
   const Vec3* w = particles_.omega.data();
   const Vec3* f = particles_.force.data();
   const Vec3* m = particles_.torque.data();
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    v_half_[i] = v[i] + (0.5 * dt) * f[i];
-    x[i] += dt * v_half_[i];
-    rotation_[i] = rotation_matrix(dt * w[i] + (0.5 * dt * dt * inv_I) * m[i]);
-    omega_pred_[i] = w[i] + (dt * inv_I) * m[i];
-  }
-}
-
-void System::wrap_periodic() {
-  if (!box_.periodic) return;
-  const std::size_t n = particles_.size();
-  const double L = box_.L, Ldot = box_.Ldot;
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3& p = particles_.x[i];
-    for (int k = 0; k < 3; ++k) {
-      const double s = std::floor(p[k] / L);
-      if (s != 0.0) {
-        p[k] -= s * L;
-        particles_.v[i][k] -= s * Ldot;
-        v_half_[i][k] -= s * Ldot;
+  const std::vector<Vec3>& xref = neighbors_.reference_positions();
+  const bool track = neighbors_.valid() && xref.size() == n;
+  const Box box = box_;
+  on_team(nth, [&](int tid, int nt) {
+    const std::size_t lo = part(n, tid, nt), hi = part(n, tid + 1, nt);
+    double max2 = 0;
+    for (std::size_t i = lo; i < hi; ++i) {
+      Vec3 vh = v[i] + hdt * f[i];
+      Vec3 xi = x[i] + dt * vh;
+      rotation_[i] = rotation_matrix_step(dt * w[i] + rot_m * m[i]);
+      omega_pred_[i] = w[i] + spin_m * m[i];
+      if (box.periodic) {
+        for (int k = 0; k < 3; ++k) {
+          const double s = std::floor(xi[k] / box.L);
+          if (s != 0.0) {
+            xi[k] -= s * box.L;
+            v[i][k] -= s * box.Ldot;
+            vh[k] -= s * box.Ldot;
+          }
+        }
       }
+      x[i] = xi;
+      v_half_[i] = vh;
+      if (track) max2 = std::max(max2, norm2(box.minimum_image(xi, xref[i])));
     }
-  }
+    scratch_[static_cast<std::size_t>(tid)].max_disp2 = max2;
+  });
 }
 
-void System::update_neighbors() {
+void System::update_neighbors(int nth) {
   ScopedTimer t(timers_.neighbor);
-  if (neighbors_.needs_rebuild(particles_.x, box_)) neighbors_.build(particles_.x, box_);
+  double max2 = 0;
+  for (int k = 0; k < nth; ++k) max2 = std::max(max2, scratch_[static_cast<std::size_t>(k)].max_disp2);
+  if (!neighbors_.needs_rebuild_after(max2, particles_.size(), box_)) return;
+  neighbors_.build(particles_.x, box_);
+  mark_bonded();
 }
 
-// Rotates the pointers, breaks over-stretched contacts and evaluates the rest.
-bool System::evaluate_contacts(double dt_twist) {
-  const std::size_t nc = contacts_.size();
-  broken_.assign(nc, 0);
-  int any_broken = 0;
-  const double break_d = 2 * params_.r1 - params_.delta_break;
-#pragma omp parallel for schedule(static) reduction(| : any_broken) if (nc > kParallelMin)
-  for (std::size_t c = 0; c < nc; ++c) {
-    const auto [i, j] = contacts_.pair[c];
-    ContactState& s = contacts_.state[c];
-    s.n1 = normalized(rotation_[i] * s.n1);
-    s.n2 = normalized(rotation_[j] * s.n2);
-    ImageShift sh;
-    const Vec3 r12 = box_.minimum_image(particles_.x[i], particles_.x[j], sh);
-    contacts_.shift[c] = sh;
-    const ContactGeometry g = contact_geometry(r12, params_.r1);
-    if (g.d > break_d) {
-      // Energies stored at the moment of breaking go to their own channels (PHYSICS.md 2.9, A10).
-      contacts_.dissipated[c] += contact_energy(params_, s, g);
-      contacts_.load[c] = ContactLoad{};
-      broken_[c] = 1;
-      any_broken = 1;
-      continue;
-    }
-    contacts_.load[c] = evaluate_contact(params_, g, kinematics(i, j, r12, sh), dt_twist, s, contacts_.dissipated[c]);
-  }
-  return any_broken != 0;
+// Sets the bonded flag of the pair (i, j) in the half neighbour list (if the list holds it).
+void System::set_bonded(int32_t i, int32_t j, uint8_t value) {
+  const int32_t a = std::min(i, j), b = std::max(i, j);
+  const std::size_t end = neighbors_.end(static_cast<std::size_t>(a));
+  for (std::size_t k = neighbors_.begin(static_cast<std::size_t>(a)); k < end; ++k)
+    if (neighbors_.neighbor(k) == b) { bonded_[k] = value; return; }
 }
 
-bool System::in_contact(std::size_t i, int32_t j) const {
-  for (std::size_t k = adj_start_[i]; k < adj_start_[i + 1]; ++k) {
-    const uint32_t e = adj_[k];
-    const auto& p = contacts_.pair[e >> 1];
-    if (p[(e & 1u) ^ 1u] == j) return true;
-  }
-  return false;
+void System::mark_bonded() {
+  bonded_.assign(neighbors_.pair_count(), 0);
+  for (const auto& p : contacts_.pair) set_bonded(p[0], p[1], 1);
 }
 
-// New contacts for touching pairs, in the canonical (i ascending, j ascending) order.
-std::size_t System::create_contacts(double dt_twist) {
-  const std::size_t n = particles_.size();
-  const double touch2 = 4 * params_.r1 * params_.r1 * (1 + kTouchTolerance);
-  struct Candidate { int32_t i, j; Vec3 r12; ImageShift s; };
-  std::vector<std::vector<Candidate>> found;
-#pragma omp parallel if (n > kParallelMin)
-  {
-    const int nth = omp_get_num_threads(), tid = omp_get_thread_num();
-#pragma omp single
-    found.resize(static_cast<std::size_t>(nth));
-    // Contiguous ranges in thread order: concatenation reproduces the serial order.
-    const std::size_t lo = n * static_cast<std::size_t>(tid) / nth, hi = n * static_cast<std::size_t>(tid + 1) / nth;
-    auto& mine = found[static_cast<std::size_t>(tid)];
-    for (std::size_t i = lo; i < hi; ++i)
-      for (std::size_t k = neighbors_.begin(i); k < neighbors_.end(i); ++k) {
-        const int32_t j = neighbors_.neighbor(k);
-        ImageShift s;
-        const Vec3 r = box_.minimum_image(particles_.x[i], particles_.x[j], s);
-        if (norm2(r) <= touch2 && !in_contact(i, j)) mine.push_back({static_cast<int32_t>(i), j, r, s});
+// Rotates the pointers, breaks over-stretched contacts and evaluates the rest, for contacts
+// [lo, hi). Broken contacts are listed (ascending) in the scratch; their loads are zeroed.
+// Blocks of kBlock contacts go through three short loops (pointers and separations; distances
+// and JKR forces; the rest of the law) instead of one long body: the out-of-order core then
+// overlaps the long root/division/table chains of neighbouring contacts.
+template <bool kPeriodic, bool kDamping>
+void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, ThreadScratch& scratch) {
+  constexpr std::size_t kBlock = 64;
+  const ContactParams& p = params_;
+  const double break_d = 2 * p.r1 - p.delta_break, two_r1 = 2 * p.r1;
+  const Vec3* x = particles_.x.data();
+  const Vec3* w = particles_.omega.data();
+  const Vec3* wp = omega_pred_.data();
+  const Vec3* vh = v_half_.data();
+  const Mat3* rot = rotation_.data();
+  const Box& box = box_;
+  const auto* pair = contacts_.pair.data();
+  ContactState* state = contacts_.state.data();
+  ImageShift* shift = contacts_.shift.data();
+  ChannelEnergy* dis = contacts_.dissipated.data();
+  ContactLoad* load = contacts_.load.data();
+  Vec3 r12[kBlock];
+  double dist[kBlock], fn[kBlock];
+  for (std::size_t base = lo; base < hi; base += kBlock) {
+    const std::size_t nb = std::min(kBlock, hi - base);
+    for (std::size_t b = 0; b < nb; ++b) {
+      const std::size_t c = base + b;
+      const auto [i, j] = pair[c];
+      ContactState& s = state[c];
+      s.n1 = renormalized(rot[i] * s.n1);
+      s.n2 = renormalized(rot[j] * s.n2);
+      if constexpr (kPeriodic) {
+        ImageShift sh;
+        r12[b] = box.minimum_image(x[i], x[j], sh);
+        shift[c] = sh;
+      } else {
+        r12[b] = x[i] - x[j];
+        ImageShift& sh = shift[c];
+        if ((sh[0] | sh[1] | sh[2]) != 0) [[unlikely]] sh = {0, 0, 0};
       }
+    }
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double d = norm(r12[b]);
+      dist[b] = d;
+      fn[b] = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(two_r1 - d));
+    }
+    for (std::size_t b = 0; b < nb; ++b) {
+      const std::size_t c = base + b;
+      const auto [i, j] = pair[c];
+      ContactState& s = state[c];
+      // n_c = r12 / d by division, not by 1/d: exact for axis-aligned pairs, so that a head-on
+      // collision keeps its tangential books exactly zero.
+      const double d = dist[b];
+      const ContactGeometry g{r12[b] / d, d, two_r1 - d};
+      if (d > break_d) [[unlikely]] {
+        // Energies stored at the moment of breaking go to their own channels (PHYSICS.md 2.9, A10).
+        dis[c] += contact_energy(p, s, g);
+        load[c] = ContactLoad{};
+        scratch.broken.push_back(static_cast<uint32_t>(c));
+        continue;
+      }
+      ContactKinematics k;
+      k.dw_old = w[i] - w[j];
+      k.dw_pred = wp[i] - wp[j];
+      if constexpr (kDamping) {
+        k.v_rel_half = vh[i] - vh[j];
+        if constexpr (kPeriodic) {
+          const ImageShift& sh = shift[c];
+          k.v_rel_half -= box.Ldot * Vec3(sh[0], sh[1], sh[2]);
+        }
+      }
+      load[c] = evaluate_contact_kernel<kDamping>(p, g, 1.0 / d, fn[b], k, dt_twist, s, dis[c]);
+    }
   }
-  std::size_t added = 0;
-  for (const auto& list : found)
-    for (const Candidate& cand : list) {
-      const ContactGeometry g = contact_geometry(cand.r12, params_.r1);
-      ContactState s = new_contact_state(g.nc);
+}
+
+// Pairs of the neighbour list rows [lo, hi) that are not in contact but touch now, in the canonical
+// order (i ascending, j ascending).
+void System::scan_range(std::size_t lo, std::size_t hi, ThreadScratch& scratch) const {
+  const double touch2 = 4 * params_.r1 * params_.r1 * (1 + kTouchTolerance);
+  const Vec3* x = particles_.x.data();
+  const uint8_t* bonded = bonded_.data();
+  for (std::size_t i = lo; i < hi; ++i) {
+    const std::size_t end = neighbors_.end(i);
+    for (std::size_t k = neighbors_.begin(i); k < end; ++k) {
+      if (bonded[k]) continue;
+      const int32_t j = neighbors_.neighbor(k);
+      ImageShift s;
+      const Vec3 r = box_.minimum_image(x[i], x[j], s);
+      if (norm2(r) <= touch2)
+        scratch.found.push_back({static_cast<int32_t>(i), j, static_cast<uint32_t>(k), r, s});
+    }
+  }
+}
+
+ContactLoad System::evaluate_new(const Candidate& cand, double dt_twist, ContactState& s, ChannelEnergy& dis) const {
+  const ContactGeometry g = contact_geometry(cand.r12, params_.r1);
+  s = new_contact_state(g.nc);
+  ContactKinematics k;
+  k.r12 = cand.r12;
+  k.dw_old = particles_.omega[cand.i] - particles_.omega[cand.j];
+  k.dw_pred = omega_pred_[cand.i] - omega_pred_[cand.j];
+  k.v_rel_half = v_half_[cand.i] - v_half_[cand.j];
+  if (box_.periodic) k.v_rel_half -= box_.Ldot * Vec3(cand.s[0], cand.s[1], cand.s[2]);
+  const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
+  return evaluate_contact_kernel<true>(params_, g, 1.0 / g.d, fn, k, dt_twist, s, dis);
+}
+
+// Evaluates all contacts and finds new ones (one parallel region), then applies the events.
+void System::contact_phase(double dt_twist, int nth) {
+  ScopedTimer t(timers_.contacts);
+  const std::size_t nc = contacts_.size(), n = particles_.size();
+  const bool periodic = box_.periodic, damping = params_.damping > 0;
+  on_team(nth, [&](int tid, int nt) {
+    ThreadScratch& scratch = scratch_[static_cast<std::size_t>(tid)];
+    const std::size_t lo = part(nc, tid, nt), hi = part(nc, tid + 1, nt);
+    if (periodic) {
+      if (damping) evaluate_range<true, true>(lo, hi, dt_twist, scratch);
+      else evaluate_range<true, false>(lo, hi, dt_twist, scratch);
+    } else {
+      if (damping) evaluate_range<false, true>(lo, hi, dt_twist, scratch);
+      else evaluate_range<false, false>(lo, hi, dt_twist, scratch);
+    }
+    scan_range(part(n, tid, nt), part(n, tid + 1, nt), scratch);
+  });
+  apply_events(dt_twist, nth);
+}
+
+// Creation (canonical order) and removal of contacts found in the contact phase; serial, O(events).
+void System::apply_events(double dt_twist, int nth) {
+  bool any = false;
+  for (int k = 0; k < nth; ++k) {
+    const ThreadScratch& s = scratch_[static_cast<std::size_t>(k)];
+    any = any || !s.broken.empty() || !s.found.empty();
+  }
+  if (!any) return;
+  ++counters_.event_steps;
+  // New contacts for touching pairs, in the canonical (i ascending, j ascending) order: threads
+  // scanned ascending contiguous ranges.
+  for (int k = 0; k < nth; ++k)
+    for (const Candidate& cand : scratch_[static_cast<std::size_t>(k)].found) {
+      ContactState s;
+      ChannelEnergy dis;
+      const ContactLoad load = evaluate_new(cand, dt_twist, s, dis);
       // A contact made inside a step starts at delta > 0; what the potential skipped is E_create
       // (PHYSICS.md 2.9, A31), booked as dissipation only if asked (see ContactParams).
-      const double u0 = jkr::energy(g.delta);
+      const double u0 = jkr::energy(2 * params_.r1 - norm(cand.r12));
       created_ -= u0;
       if (params_.creation_books_potential) {
         broken_dissipated_.normal -= u0;
         particle_books_[cand.i].normal -= 0.5 * u0;
         particle_books_[cand.j].normal -= 0.5 * u0;
       }
-      ChannelEnergy dis;
-      const ContactLoad load = evaluate_contact(params_, g, kinematics(cand.i, cand.j, cand.r12, cand.s), dt_twist, s, dis);
+      const auto c = static_cast<uint32_t>(contacts_.size());
       contacts_.add(cand.i, cand.j, s, cand.s);
       contacts_.load.back() = load;
       contacts_.dissipated.back() = dis;
-      broken_.push_back(0);
-      ++added;
+      bonded_[cand.entry] = 1;
+      if (adj_count_[static_cast<std::size_t>(cand.i)] == adj_width_ || adj_count_[static_cast<std::size_t>(cand.j)] == adj_width_) {
+        rebuild_adjacency();  // a row is full: rebuild wider (the new contact is already in the table)
+      } else {
+        adjacency_append(cand.i, c << 1);
+        adjacency_append(cand.j, (c << 1) | 1u);
+      }
+      ++counters_.contacts_made;
     }
-  return added;
+  // Broken contacts: books in ascending order, then removal from the highest index down, each hole
+  // filled by the last contact (so every removal is O(1) and no live contact is ever moved twice
+  // into a slot that is removed later).
+  std::vector<uint32_t>& all = scratch_[0].broken;
+  for (int k = 1; k < nth; ++k) {
+    const auto& more = scratch_[static_cast<std::size_t>(k)].broken;
+    all.insert(all.end(), more.begin(), more.end());
+  }
+  for (const uint32_t c : all) {
+    broken_dissipated_ += contacts_.dissipated[c];
+    const ChannelEnergy half = contacts_.dissipated[c].scaled(0.5);
+    particle_books_[contacts_.pair[c][0]] += half;
+    particle_books_[contacts_.pair[c][1]] += half;
+    set_bonded(contacts_.pair[c][0], contacts_.pair[c][1], 0);
+  }
+  for (auto it = all.rbegin(); it != all.rend(); ++it) remove_contact(*it);
+  counters_.contacts_broken += static_cast<int64_t>(all.size());
 }
 
-void System::remove_broken() {
-  std::size_t out = 0;
-  for (std::size_t c = 0; c < contacts_.size(); ++c) {
-    if (broken_[c]) {
-      broken_dissipated_ += contacts_.dissipated[c];
-      const ChannelEnergy half = contacts_.dissipated[c].scaled(0.5);
-      particle_books_[contacts_.pair[c][0]] += half;
-      particle_books_[contacts_.pair[c][1]] += half;
-      continue;
-    }
-    if (out != c) {
-      contacts_.pair[out] = contacts_.pair[c];
-      contacts_.state[out] = contacts_.state[c];
-      contacts_.shift[out] = contacts_.shift[c];
-      contacts_.dissipated[out] = contacts_.dissipated[c];
-      contacts_.load[out] = contacts_.load[c];
-    }
-    ++out;
+void System::remove_contact(std::size_t c) {
+  const std::size_t last = contacts_.size() - 1;
+  const auto cc = static_cast<uint32_t>(c), cl = static_cast<uint32_t>(last);
+  adjacency_erase(contacts_.pair[c][0], cc << 1);
+  adjacency_erase(contacts_.pair[c][1], (cc << 1) | 1u);
+  if (c != last) {
+    contacts_.pair[c] = contacts_.pair[last];
+    contacts_.state[c] = contacts_.state[last];
+    contacts_.shift[c] = contacts_.shift[last];
+    contacts_.dissipated[c] = contacts_.dissipated[last];
+    contacts_.load[c] = contacts_.load[last];
+    adjacency_renumber(contacts_.pair[c][0], cl << 1, cc << 1);
+    adjacency_renumber(contacts_.pair[c][1], (cl << 1) | 1u, (cc << 1) | 1u);
   }
-  contacts_.pair.resize(out); contacts_.state.resize(out); contacts_.shift.resize(out);
-  contacts_.dissipated.resize(out); contacts_.load.resize(out);
+  contacts_.pair.pop_back(); contacts_.state.pop_back(); contacts_.shift.pop_back();
+  contacts_.dissipated.pop_back(); contacts_.load.pop_back();
+}
+
+// Appends to a row that has room (the caller checks); entries arrive in ascending order.
+void System::adjacency_append(int32_t particle, uint32_t entry) {
+  const auto i = static_cast<std::size_t>(particle);
+  adj_[i * adj_width_ + adj_count_[i]++] = entry;
+}
+
+void System::adjacency_erase(int32_t particle, uint32_t entry) {
+  const auto i = static_cast<std::size_t>(particle);
+  uint32_t* row = adj_.data() + i * adj_width_;
+  uint32_t* end = row + adj_count_[i];
+  uint32_t* at = std::find(row, end, entry);
+  if (at == end) return;
+  std::copy(at + 1, end, at);
+  --adj_count_[i];
+}
+
+// Replaces `from` by the smaller `to` and moves it back into ascending order.
+void System::adjacency_renumber(int32_t particle, uint32_t from, uint32_t to) {
+  const auto i = static_cast<std::size_t>(particle);
+  uint32_t* row = adj_.data() + i * adj_width_;
+  uint32_t* end = row + adj_count_[i];
+  uint32_t* at = std::find(row, end, from);
+  if (at == end) return;
+  while (at > row && at[-1] > to) { at[0] = at[-1]; --at; }
+  *at = to;
 }
 
 void System::rebuild_adjacency() {
   const std::size_t n = particles_.size(), nc = contacts_.size();
-  adj_start_.assign(n + 1, 0);
-  for (const auto& p : contacts_.pair) { ++adj_start_[p[0] + 1]; ++adj_start_[p[1] + 1]; }
-  for (std::size_t i = 0; i < n; ++i) adj_start_[i + 1] += adj_start_[i];
-  adj_.resize(2 * nc);
-  std::vector<std::size_t> fill(adj_start_.begin(), adj_start_.end() - 1);
+  ++counters_.adjacency_rebuilds;
+  std::vector<uint32_t> count(n, 0);
+  for (const auto& p : contacts_.pair) { ++count[static_cast<std::size_t>(p[0])]; ++count[static_cast<std::size_t>(p[1])]; }
+  const uint32_t most = n ? *std::max_element(count.begin(), count.end()) : 0;
+  adj_width_ = std::max<std::size_t>(kMinAdjacencyWidth, most + kAdjacencySlack);
+  if (adj_width_ > 0xFFFF) throw std::length_error("a monomer with more than 65535 contacts");
+  adj_count_.assign(n, 0);
+  adj_.assign(n * adj_width_, 0);
   for (std::size_t c = 0; c < nc; ++c) {
-    adj_[fill[contacts_.pair[c][0]]++] = static_cast<uint32_t>(c << 1);
-    adj_[fill[contacts_.pair[c][1]]++] = static_cast<uint32_t>((c << 1) | 1u);
+    const auto i = static_cast<std::size_t>(contacts_.pair[c][0]), j = static_cast<std::size_t>(contacts_.pair[c][1]);
+    adj_[i * adj_width_ + adj_count_[i]++] = static_cast<uint32_t>(c << 1);
+    adj_[j * adj_width_ + adj_count_[j]++] = static_cast<uint32_t>((c << 1) | 1u);
   }
-  adjacency_valid_ = true;
 }
 
-// Sums the contact loads per particle in a fixed order (thread-count independent) and applies the
-// velocity-Verlet correction.
-void System::gather_and_correct(bool correct_velocities) {
-  ScopedTimer t(timers_.integration);
-  const std::size_t n = particles_.size();
-  const double half_dt = 0.5 * dt_, inv_I = 1.0 / params_.I1;
-#pragma omp parallel for schedule(static) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 f, m;
-    for (std::size_t k = adj_start_[i]; k < adj_start_[i + 1]; ++k) {
-      const uint32_t e = adj_[k];
-      const ContactLoad& l = contacts_.load[e >> 1];
-      if (e & 1u) { f -= l.force1; m += l.torque2; }
-      else { f += l.force1; m += l.torque1; }
-    }
-    if (correct_velocities) {
-      particles_.v[i] = v_half_[i] + half_dt * f;
-      particles_.omega[i] += (half_dt * inv_I) * (particles_.torque[i] + m);
-    }
-    particles_.force[i] = f;
-    particles_.torque[i] = m;
+void System::sort_contacts() {
+  const std::size_t nc = contacts_.size();
+  std::vector<uint32_t> order(nc);
+  std::iota(order.begin(), order.end(), 0u);
+  auto key = [&](uint32_t c) {
+    const auto& p = contacts_.pair[c];
+    return std::pair<int32_t, int32_t>(std::min(p[0], p[1]), std::max(p[0], p[1]));
+  };
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key(a) < key(b); });
+  ContactTable sorted;
+  sorted.pair.reserve(nc); sorted.state.reserve(nc); sorted.shift.reserve(nc);
+  sorted.dissipated.reserve(nc); sorted.load.reserve(nc);
+  for (const uint32_t c : order) {
+    sorted.pair.push_back(contacts_.pair[c]);
+    sorted.state.push_back(contacts_.state[c]);
+    sorted.shift.push_back(contacts_.shift[c]);
+    sorted.dissipated.push_back(contacts_.dissipated[c]);
+    sorted.load.push_back(contacts_.load[c]);
   }
+  contacts_ = std::move(sorted);
+  if (particles_.size() > 0) rebuild_adjacency();
+}
+
+// Sums the contact loads per particle in a fixed order (ascending contact index; thread-count
+// independent) and applies the velocity-Verlet correction.
+void System::gather_and_correct(bool correct_velocities, int nth) {
+  ScopedTimer t(timers_.integration);
+  const std::size_t n = particles_.size(), width = adj_width_;
+  const double half_dt = 0.5 * dt_, inv_I = 1.0 / params_.I1, spin_c = half_dt * inv_I;
+  const ContactLoad* load = contacts_.load.data();
+  const uint32_t* adj = adj_.data();
+  const uint16_t* count = adj_count_.data();
+  Vec3* v = particles_.v.data();
+  Vec3* w = particles_.omega.data();
+  Vec3* force = particles_.force.data();
+  Vec3* torque = particles_.torque.data();
+  const Vec3* vh = v_half_.data();
+  on_team(nth, [&](int tid, int nt) {
+    const std::size_t lo = part(n, tid, nt), hi = part(n, tid + 1, nt);
+    for (std::size_t i = lo; i < hi; ++i) {
+      Vec3 f, m;
+      const uint32_t* row = adj + i * width;
+      for (std::size_t k = 0, e = count[i]; k < e; ++k) {
+        const uint32_t entry = row[k];
+        const ContactLoad& l = load[entry >> 1];
+        if (entry & 1u) { f -= l.force1; m += l.torque2; }
+        else { f += l.force1; m += l.torque1; }
+      }
+      if (correct_velocities) {
+        v[i] = vh[i] + half_dt * f;
+        w[i] += spin_c * (torque[i] + m);
+      }
+      force[i] = f;
+      torque[i] = m;
+    }
+  });
 }
 
 void System::initialize() {
@@ -228,17 +430,17 @@ void System::initialize() {
   rotation_.assign(n, Mat3{});
   omega_pred_ = particles_.omega;
   v_half_ = particles_.v;
+  const int nth = team_size();
+  prepare_scratch(nth);
   neighbors_.invalidate();
-  update_neighbors();
-  rebuild_adjacency();
   {
-    ScopedTimer t(timers_.contacts);
-    const bool broke = evaluate_contacts(0.0);
-    const std::size_t made = create_contacts(0.0);
-    if (broke) remove_broken();
-    if (broke || made) rebuild_adjacency();
+    ScopedTimer t(timers_.neighbor);
+    neighbors_.build(particles_.x, box_);
   }
-  gather_and_correct(false);
+  rebuild_adjacency();
+  mark_bonded();
+  contact_phase(0.0, nth);
+  gather_and_correct(false, nth);
 }
 
 void System::resume() {
@@ -254,17 +456,12 @@ void System::resume() {
 void System::step() {
   const std::size_t n = particles_.size();
   if (rotation_.size() != n) throw std::logic_error("System::step before initialize");
-  predict();
-  wrap_periodic();
-  update_neighbors();
-  {
-    ScopedTimer t(timers_.contacts);
-    const bool broke = evaluate_contacts(dt_);
-    const std::size_t made = create_contacts(dt_);
-    if (broke) remove_broken();
-    if (broke || made) rebuild_adjacency();
-  }
-  gather_and_correct(true);
+  const int nth = team_size();
+  prepare_scratch(nth);
+  predict(nth);
+  update_neighbors(nth);
+  contact_phase(dt_, nth);
+  gather_and_correct(true, nth);
   ++step_;
   time_ += dt_;
 }

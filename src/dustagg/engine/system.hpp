@@ -73,22 +73,57 @@ class System {
   void restore_books(const ChannelEnergy& broken, double created) { broken_dissipated_ = broken; created_ = created; }
   void restore_box(const Box& b) { box_ = b; neighbors_.invalidate(); }
 
-  // Adjacency (contacts of each particle, CSR); rebuilt whenever the contact table changes.
+  // Adjacency: the contacts of each particle, entries (contact << 1) | side, sorted by contact
+  // index (the order in which its loads are summed). Fixed-width rows, kept up to date in O(1) per
+  // created or broken contact; rebuilt from the table by initialize(), resume() and this call.
   void rebuild_adjacency();
-  std::size_t adjacency_begin(std::size_t i) const { return adj_start_[i]; }
-  std::size_t adjacency_end(std::size_t i) const { return adj_start_[i + 1]; }
+  std::size_t adjacency_begin(std::size_t i) const { return i * adj_width_; }
+  std::size_t adjacency_end(std::size_t i) const { return i * adj_width_ + adj_count_[i]; }
   uint32_t adjacency_entry(std::size_t k) const { return adj_[k]; }  // (contact << 1) | side
 
+  // Permutes the contact table into ascending order of its first particle (then the second), for
+  // memory locality; contact state and books travel with their contacts. Deterministic: a pure
+  // function of the table. Rebuilds the adjacency. The particles are not touched (their order is
+  // the callers'; see engine/spatial_sort.hpp to sort them before a System is made).
+  void sort_contacts();
+
+  // Counters of the current run, for the bench and its timing breakdown.
+  struct Counters {
+    int64_t contacts_made = 0, contacts_broken = 0, event_steps = 0, adjacency_rebuilds = 0;
+  };
+  const Counters& counters() const { return counters_; }
+
  private:
-  void predict();
-  void wrap_periodic();
-  void update_neighbors();
-  bool evaluate_contacts(double dt_twist);
-  std::size_t create_contacts(double dt_twist);
-  void remove_broken();
-  void gather_and_correct(bool correct_velocities);
-  bool in_contact(std::size_t i, int32_t j) const;
-  ContactKinematics kinematics(std::size_t i, std::size_t j, const Vec3& r12, const ImageShift& s) const;
+  struct Candidate {
+    int32_t i, j;
+    uint32_t entry;  // index in the neighbour list, for its bonded flag
+    Vec3 r12;
+    ImageShift s;
+  };
+  // Per-thread scratch; aligned to keep threads off each other's cache lines.
+  struct alignas(64) ThreadScratch {
+    std::vector<uint32_t> broken;
+    std::vector<Candidate> found;
+    double max_disp2 = 0;
+  };
+
+  int team_size() const;
+  void prepare_scratch(int nth);
+  void predict(int nth);
+  void update_neighbors(int nth);
+  void contact_phase(double dt_twist, int nth);
+  template <bool kPeriodic, bool kDamping>
+  void evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, ThreadScratch& scratch);
+  void scan_range(std::size_t lo, std::size_t hi, ThreadScratch& scratch) const;
+  void apply_events(double dt_twist, int nth);
+  void gather_and_correct(bool correct_velocities, int nth);
+  void mark_bonded();
+  void set_bonded(int32_t i, int32_t j, uint8_t value);
+  void adjacency_append(int32_t particle, uint32_t entry);
+  void adjacency_erase(int32_t particle, uint32_t entry);
+  void adjacency_renumber(int32_t particle, uint32_t from, uint32_t to);
+  void remove_contact(std::size_t c);
+  ContactLoad evaluate_new(const Candidate& cand, double dt_twist, ContactState& s, ChannelEnergy& dis) const;
 
   ContactParams params_;
   double dt_ = 0.1;
@@ -97,6 +132,7 @@ class System {
   ContactTable contacts_;
   NeighborList neighbors_;
   StepTimers timers_;
+  Counters counters_;
   double time_ = 0;
   int64_t step_ = 0;
   ChannelEnergy broken_dissipated_;
@@ -106,10 +142,14 @@ class System {
   // Per-step scratch, sized to the particle count.
   std::vector<Mat3> rotation_;
   std::vector<Vec3> omega_pred_, v_half_;
-  std::vector<uint8_t> broken_;
-  std::vector<std::size_t> adj_start_;
+  std::vector<ThreadScratch> scratch_;
+  // Adjacency rows of adj_width_ entries; adj_count_[i] of them used.
+  std::size_t adj_width_ = 0;
+  std::vector<uint16_t> adj_count_;
   std::vector<uint32_t> adj_;
-  bool adjacency_valid_ = false;
+  // Per neighbour-list entry: 1 when that pair is in the contact table (only the others can touch
+  // anew). Recomputed at every list build, updated with every created or broken contact.
+  std::vector<uint8_t> bonded_;
 };
 
 }  // namespace dustagg

@@ -74,12 +74,15 @@ inline ChannelEnergy contact_energy(const ContactParams& p, const ContactState& 
   return e;
 }
 
-// Evaluates one live contact: inelastic corrections, forces, torques, twist update.
-// s.n1, s.n2 must already be rotated to t_{n+1}. Adds exact dissipation to `dissipated`.
-inline ContactLoad evaluate_contact(const ContactParams& p, const ContactGeometry& g, const ContactKinematics& k,
-                                    double dt, ContactState& s, ChannelEnergy& dissipated) {
-  const double alpha = jkr::alpha_of_delta(g.delta);
-  const double fn = jkr::force_of_alpha(alpha);
+// Evaluates one live contact: inelastic corrections, forces, torques, twist update, given the
+// JKR normal force fn = F_n(g.delta) (the engine computes it for a block of contacts at a time,
+// which keeps the dependency chains short). s.n1, s.n2 must already be rotated to t_{n+1}. Adds
+// exact dissipation to `dissipated`. inv_d = 1/g.d. kDamping: whether p.damping may be nonzero
+// (k.v_rel_half is read only then). No root, division or branch in the common case (no slip).
+template <bool kDamping>
+inline ContactLoad evaluate_contact_kernel(const ContactParams& p, const ContactGeometry& g, double inv_d, double fn,
+                                           const ContactKinematics& k, double dt, ContactState& s,
+                                           ChannelEnergy& dissipated) {
 
   Vec3 w = sliding::w_vector(s.n1, s.n2, p.r1);
   Vec3 zeta = sliding::displacement(w, g.nc);
@@ -87,11 +90,11 @@ inline ContactLoad evaluate_contact(const ContactParams& p, const ContactGeometr
 
   // Energy released by a slip from |x| to x_c, per the booking choice above. The small change a
   // correction causes in the other channel is always booked exactly, to that channel.
-  auto released = [&](double k, double x, double xc, double u_before, double u_after) {
-    return p.slip_books_work ? k * xc * (x - xc) : u_before - u_after;
+  auto released = [&](double kk, double x, double xc, double u_before, double u_after) {
+    return p.slip_books_work ? kk * xc * (x - xc) : u_before - u_after;
   };
   const double zeta2 = norm2(zeta);
-  if (zeta2 > p.xi_s_crit * p.xi_s_crit) {
+  if (zeta2 > p.xi_s_crit * p.xi_s_crit) [[unlikely]] {
     const double us0 = sliding::energy(p.k_s, zeta), ur0 = rolling::energy(p.k_r, xi);
     const double zn = std::sqrt(zeta2);
     sliding::correct(s.n1, s.n2, zeta, zn, p.xi_s_crit, p.r1);
@@ -102,7 +105,7 @@ inline ContactLoad evaluate_contact(const ContactParams& p, const ContactGeometr
     dissipated.roll += ur0 - rolling::energy(p.k_r, xi);
   }
   const double xi2 = norm2(xi);
-  if (xi2 > p.xi_crit * p.xi_crit) {
+  if (xi2 > p.xi_crit * p.xi_crit) [[unlikely]] {
     const double us0 = sliding::energy(p.k_s, zeta), ur0 = rolling::energy(p.k_r, xi);
     const double xn = std::sqrt(xi2);
     rolling::correct(s.n1, s.n2, xi, xn, p.xi_crit, p.r1);
@@ -113,23 +116,36 @@ inline ContactLoad evaluate_contact(const ContactParams& p, const ContactGeometr
     dissipated.slide += us0 - sliding::energy(p.k_s, zeta);
   }
 
-  const sliding::Load sl = sliding::load(p.k_s, p.r1, s.n1, s.n2, w, zeta, g.nc, g.d);
+  // Sliding force and torques (sliding::load, with the division by d replaced by inv_d), rolling
+  // torque (rolling::torque1), twisting (twisting::advance / clamp / torque1).
+  const Vec3 f_s = (p.k_s * dot(w, g.nc) * inv_d) * zeta;
+  const double ksr = p.k_s * p.r1;
   const Vec3 mr = rolling::torque1(p.k_r, p.R, s.n1, s.n2);
 
   s.phi = twisting::advance(s.phi, dt, k.dw_old, s.nc_prev, k.dw_pred, g.nc);
-  const double phi_before = std::abs(s.phi);
-  const double twist_drop = twisting::clamp(s.phi, p.k_t, p.phi_crit);
-  if (twist_drop > 0) dissipated.twist += p.slip_books_work ? p.k_t * p.phi_crit * (phi_before - p.phi_crit) : twist_drop;
+  const double phi_abs = std::abs(s.phi);
+  if (phi_abs > p.phi_crit) [[unlikely]] {
+    const double twist_drop = twisting::clamp(s.phi, p.k_t, p.phi_crit);
+    if (twist_drop > 0) dissipated.twist += p.slip_books_work ? p.k_t * p.phi_crit * (phi_abs - p.phi_crit) : twist_drop;
+  }
   const Vec3 mt = twisting::torque1(p.k_t, s.phi, g.nc);
   s.nc_prev = g.nc;
 
-  ContactLoad out{fn * g.nc + sl.force1, sl.torque1 + mr + mt, sl.torque2 - mr - mt};
-  if (p.damping > 0) {
-    const damping::Result dr = damping::normal(p.damping, k.v_rel_half, g.nc);
-    out.force1 += dr.force1;
-    dissipated.damp += dr.power * dt;
+  ContactLoad out{fn * g.nc + f_s, (-ksr) * cross(s.n1, zeta) + mr + mt, ksr * cross(s.n2, zeta) - mr - mt};
+  if constexpr (kDamping) {
+    if (p.damping > 0) {
+      const damping::Result dr = damping::normal(p.damping, k.v_rel_half, g.nc);
+      out.force1 += dr.force1;
+      dissipated.damp += dr.power * dt;
+    }
   }
   return out;
+}
+
+inline ContactLoad evaluate_contact(const ContactParams& p, const ContactGeometry& g, const ContactKinematics& k,
+                                    double dt, ContactState& s, ChannelEnergy& dissipated) {
+  const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
+  return evaluate_contact_kernel<true>(p, g, 1.0 / g.d, fn, k, dt, s, dissipated);
 }
 
 }  // namespace dustagg

@@ -1,11 +1,13 @@
 #pragma once
 // JKR normal interaction in code units (F_c = delta_c = 1), PHYSICS.md 2.1-2.3.
 // In these units the JKR relations are universal: delta0/delta_c = (16/9)^(1/3) for any material.
+#include <algorithm>
 #include <cmath>
 
 namespace dustagg::jkr {
 
 inline const double kDelta0 = std::cbrt(16.0 / 9.0);       // equilibrium overlap / delta_c
+inline const double kInvDelta0 = 1.0 / kDelta0;
 inline const double kAlphaBreak = std::pow(6.0, -2.0 / 3.0);  // alpha at delta = -delta_c
 inline const double kCbrt6 = std::cbrt(6.0);
 // U_n^W at delta = 0 (alpha = (2/3)^(2/3)); the paper's zero point of the normal energy (2.3).
@@ -15,8 +17,9 @@ inline const double kUWAtTouch = [] {
 }();
 
 // Contact radius alpha = a/a0 from the overlap delta (delta_c units), closed form of PHYSICS.md 2.1.
-// Valid on the physical branch delta >= -delta_c; round-off at the break point is clamped.
-inline double alpha_of_delta(double delta) {
+// Valid on the physical branch delta >= -delta_c; round-off at the break point is clamped. The
+// reference for the fast inversion below and its fallback beyond the table.
+inline double alpha_of_delta_closed(double delta) {
   const double y = delta / kDelta0;
   double disc = 1.0 / 1296.0 + y * y * y / 729.0;
   disc = disc > 0 ? disc : 0;
@@ -30,6 +33,93 @@ inline double alpha_of_delta(double delta) {
   double inner = 4.0 / (3.0 * s2m) - 2 * m;
   inner = inner > 0 ? inner : 0;
   const double x = 0.5 * (s2m + std::sqrt(inner));
+  return x * x;
+}
+
+namespace detail {
+// Fast inversion (PHYSICS.md 2.1: "closed form" or "Newton" are both allowed; this is neither
+// iteration nor cube root, and as exact). With x = sqrt(alpha) = x_b + u, where x_b = 6^(-1/3) is
+// the root at the break point and y_b = delta_b/delta0 = -1.5 x_b, 3x^4 - 2x = y becomes (using
+// 12 x_b^3 = 2) the well-conditioned
+//   q(u) = u^2 (3u^2 + 12 x_b u + 18 x_b^2) = Y,   Y = y - y_b >= 0,
+// whose root divided by t = sqrt(Y) is smooth, with no square-root singularity at the break point.
+// u/t is tabulated as degree-7 polynomials on 128 equal pieces of t in [0, 8] (y up to 63; beyond,
+// the closed form): relative truncation error 6e-18, so the result is exact to round-off (tested
+// against Newton in tests/unit/test_jkr.cpp). One root, no division, no iteration, no branch in
+// range, and no state: the result depends on delta only, as restarts and thread counts need.
+inline const double kXBreak = std::cbrt(1.0 / 6.0);
+inline const double kYBreak = -1.5 * kXBreak;
+
+struct InverseTable {
+  static constexpr int kIntervals = 128;
+  static constexpr int kDegree = 7;
+  static constexpr double kTMax = 8.0;
+  static constexpr double kInvWidth = kIntervals / kTMax;
+  alignas(64) double c[kIntervals][kDegree + 1];  // u/t = sum_m c[k][m] s^m, s in [-1, 1] on piece k
+};
+
+// u(t)/t by bisection in long double (table construction only).
+inline long double u_over_t_reference(long double t) {
+  const long double xb = std::cbrt(1.0L / 6.0L);
+  if (t == 0) return 1.0L / (std::sqrt(18.0L) * xb);
+  const long double Y = t * t;
+  long double lo = 0, hi = t / (std::sqrt(18.0L) * xb);  // q(u) >= 18 x_b^2 u^2
+  for (int it = 0; it < 200; ++it) {
+    const long double mid = 0.5L * (lo + hi);
+    ((mid * mid * ((3 * mid + 12 * xb) * mid + 18 * xb * xb)) < Y ? lo : hi) = mid;
+  }
+  return 0.5L * (lo + hi) / t;
+}
+
+// Chebyshev interpolation on each piece, converted to monomials in s.
+inline InverseTable make_inverse_table() {
+  constexpr int n = InverseTable::kDegree + 1;
+  constexpr long double pi = 3.141592653589793238462643383279502884L;
+  InverseTable tab{};
+  const long double w = InverseTable::kTMax / InverseTable::kIntervals;
+  for (int k = 0; k < InverseTable::kIntervals; ++k) {
+    long double f[n], cheb[n] = {}, mono[n] = {};
+    for (int j = 0; j < n; ++j) f[j] = u_over_t_reference(w * (k + 0.5L + 0.5L * std::cos(pi * (j + 0.5L) / n)));
+    for (int m = 0; m < n; ++m) {
+      for (int j = 0; j < n; ++j) cheb[m] += f[j] * std::cos(pi * m * (j + 0.5L) / n);
+      cheb[m] *= (m == 0 ? 1.0L : 2.0L) / n;
+    }
+    long double t_prev[n] = {1}, t_cur[n] = {0, 1};  // T_0, T_1 as monomial coefficients
+    for (int q = 0; q < n; ++q) mono[q] += cheb[0] * t_prev[q] + cheb[1] * t_cur[q];
+    for (int m = 2; m < n; ++m) {
+      long double t_next[n] = {};
+      for (int q = 0; q < n; ++q) t_next[q] = (q > 0 ? 2 * t_cur[q - 1] : 0) - t_prev[q];
+      for (int q = 0; q < n; ++q) { t_prev[q] = t_cur[q]; t_cur[q] = t_next[q]; mono[q] += cheb[m] * t_next[q]; }
+    }
+    for (int q = 0; q < n; ++q) tab.c[k][q] = static_cast<double>(mono[q]);
+  }
+  return tab;
+}
+inline const InverseTable kInverse = make_inverse_table();
+}  // namespace detail
+
+// x = sqrt(alpha) as a function of delta (delta_c units) on the physical branch: the form the
+// contact kernel uses (F_n = 4 x^3 (x^3 - 1) needs no further root). Values below the break point
+// are clamped to it, like the closed form.
+inline double sqrt_alpha_of_delta(double delta) {
+  using detail::InverseTable;
+  double Y = delta * kInvDelta0 - detail::kYBreak;
+  Y = Y > 0 ? Y : 0;
+  const double t = std::sqrt(Y);
+  if (!(t < InverseTable::kTMax)) [[unlikely]] return std::sqrt(alpha_of_delta_closed(delta));  // y > 63
+  const double pos = t * InverseTable::kInvWidth;
+  const int k = static_cast<int>(pos);
+  const double s = 2 * (pos - k) - 1;
+  const double* c = detail::kInverse.c[k];
+  // Estrin's scheme: short dependency chains.
+  const double s2 = s * s, s4 = s2 * s2;
+  const double g = ((c[0] + s * c[1]) + s2 * (c[2] + s * c[3])) + s4 * ((c[4] + s * c[5]) + s2 * (c[6] + s * c[7]));
+  return detail::kXBreak + t * g;
+}
+
+// alpha = a/a0 from delta (delta_c units); the fast inversion above.
+inline double alpha_of_delta(double delta) {
+  const double x = sqrt_alpha_of_delta(delta);
   return x * x;
 }
 
@@ -54,7 +144,12 @@ inline double delta_of_alpha(double alpha) {
 
 // Normal force F_n/F_c = 4 (alpha^3 - alpha^(3/2)); positive is repulsive.
 inline double force_of_alpha(double alpha) { return 4 * (alpha * alpha * alpha - alpha * std::sqrt(alpha)); }
-inline double force(double delta) { return force_of_alpha(alpha_of_delta(delta)); }
+// The same from x = sqrt(alpha): 4 x^3 (x^3 - 1), no root needed.
+inline double force_of_sqrt_alpha(double x) {
+  const double x3 = x * x * x;
+  return 4 * x3 * (x3 - 1);
+}
+inline double force(double delta) { return force_of_sqrt_alpha(sqrt_alpha_of_delta(delta)); }
 
 // Wada et al. (2007) eq. 6 form, zero at alpha = 0.
 inline double energy_wada_of_alpha(double alpha) {

@@ -54,4 +54,43 @@ inline Mat3 rotation_matrix(const Vec3& theta) {
 
 inline Vec3 rotate(const Vec3& v, const Vec3& theta) { return rotation_matrix(theta) * v; }
 
+// The same rotation for the small per-step increments of the integrator (PHYSICS.md 2.4): written
+// as R = c I + s' [theta]x + t' theta theta^T with c = cos|theta|, s' = sin|theta|/|theta|,
+// t' = (1 - cos|theta|)/|theta|^2, whose Taylor series (to theta^8, truncation below 1e-21 for
+// |theta| < 0.01) needs no root, division or trigonometric call. Larger angles use sin/cos.
+inline Mat3 rotation_matrix_step(const Vec3& theta) {
+  const double a2 = norm2(theta);
+  double c, sp, tp;
+  if (a2 < 1e-4) {
+    c = 1 - a2 * (1.0 / 2 - a2 * (1.0 / 24 - a2 * (1.0 / 720 - a2 * (1.0 / 40320))));
+    sp = 1 - a2 * (1.0 / 6 - a2 * (1.0 / 120 - a2 * (1.0 / 5040 - a2 * (1.0 / 362880))));
+    tp = 0.5 - a2 * (1.0 / 24 - a2 * (1.0 / 720 - a2 * (1.0 / 40320 - a2 * (1.0 / 3628800))));
+  } else {
+    const double a = std::sqrt(a2);
+    c = std::cos(a);
+    sp = std::sin(a) / a;
+    tp = (1 - c) / a2;
+  }
+  const double x = theta.x, y = theta.y, z = theta.z;
+  const double sx = sp * x, sy = sp * y, sz = sp * z, tx = tp * x, ty = tp * y, tz = tp * z;
+  Mat3 r;
+  r.m[0] = c + tx * x;  r.m[1] = tx * y - sz; r.m[2] = tx * z + sy;
+  r.m[3] = ty * x + sz; r.m[4] = c + ty * y;  r.m[5] = ty * z - sx;
+  r.m[6] = tz * x - sy; r.m[7] = tz * y + sx; r.m[8] = c + tz * z;
+  return r;
+}
+
+// v / |v| with one division.
+inline Vec3 unit(const Vec3& v) { return (1.0 / norm(v)) * v; }
+
+// Renormalises a vector that is already unit to round-off (a rotated pointer): one Newton step
+// of 1/sqrt about 1, v (3 - |v|^2)/2, leaves |v| - 1 = O((|v|^2 - 1)^2), i.e. exact in double.
+// Falls back to the exact normalisation when |v| is not that close to 1.
+inline Vec3 renormalized(const Vec3& v) {
+  const double n2 = norm2(v);
+  const double e = n2 - 1;
+  if (e > 1e-6 || e < -1e-6) return unit(v);
+  return (1.5 - 0.5 * n2) * v;
+}
+
 }  // namespace dustagg

@@ -1,0 +1,380 @@
+#!/usr/bin/python3
+"""dustagg report: figures and an index.html for a study directory (run by `dustagg report DIR`).
+
+Reads DIR/results.sqlite, results.json, prep/ (cells' compression logs, spheres), runs/ (time
+series) and report/disk.json (written by `dustagg report` from `dustagg disk`). Each figure says
+so on its face when the study's own data cannot fill it (e.g. no bouncing threshold inside the
+grid), rather than showing borrowed numbers.
+"""
+import csv
+import glob
+import html
+import json
+import math
+import os
+import sqlite3
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import dustagg_io  # noqa: E402
+
+PHI_MAX = math.sqrt(2) * math.pi / 6
+
+
+def note(ax, text):
+    ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center", fontsize=10,
+            bbox=dict(boxstyle="round", fc="#fff3cd", ec="#c9a227"))
+
+
+def save(fig, out, name):
+    path = os.path.join(out, name)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return name
+
+
+def rows(db, sql, args=()):
+    cur = db.execute(sql, args)
+    cols = [c[0] for c in cur.description]
+    return [dict(zip(cols, r)) for r in cur.fetchall()]
+
+
+def fig_coordination(d, out, study):
+    spheres = sorted(glob.glob(os.path.join(d, "prep", "sphere_*.agg")))
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    if not spheres:
+        note(axes[0], "no relaxed spheres in this study")
+        return save(fig, out, "coordination.png"), {}
+    by_phi = {}
+    for p in spheres:
+        a = dustagg_io.read(p)
+        phi = float(os.path.basename(p).split("_phi")[1].split("_")[0])
+        R = float(os.path.basename(p).split("_R")[1].split("_")[0])
+        by_phi.setdefault(phi, []).append((R, p, a))
+    table = {}
+    ax = axes[0]
+    for phi in sorted(by_phi):
+        rmax = max(r for r, _, _ in by_phi[phi])
+        hists = []
+        for R, p, a in by_phi[phi]:
+            if R != rmax:
+                continue
+            z = a.coordination()
+            h = np.bincount(z, minlength=16)[:16] / len(z)
+            hists.append(h)
+        hists = np.array(hists)
+        mean, std = hists.mean(0), hists.std(0)
+        n = np.arange(16)
+        ax.errorbar(n, mean, yerr=std, fmt="o", capsize=3, label=f"phi={phi} (R={rmax:g} r1, {len(hists)} samples)")
+        mu = float((n * mean).sum())
+        s = math.sqrt(max(1e-9, float(((n - mu) ** 2 * mean).sum())))
+        grid = np.linspace(0, 15, 200)
+        ax.plot(grid, mean.max() * np.exp(-(grid - mu) ** 2 / (2 * s * s)), "-", alpha=0.6)
+        table[phi] = (mu, s, rmax, len(hists))
+    ax.set_xlabel("coordination number n_c")
+    ax.set_ylabel("fraction of monomers")
+    ax.set_title("Coordination in the relaxed spheres (mean ± sd over samples; Gaussian)")
+    ax.legend(fontsize=8)
+    # Cross-section of the largest sphere of the densest phi, coloured by coordination.
+    phi = max(by_phi)
+    R, p, a = max(by_phi[phi], key=lambda t: t[0])
+    x = a["x"] / a.header["units"]["length_m"] * a.header["units"]["length_m"]
+    r1 = a.header["material"]["r1_m"] / a.header["units"]["length_m"]
+    c = x.mean(0)
+    z = a.coordination()
+    sl = np.abs(x[:, 2] - c[2]) < r1
+    ax = axes[1]
+    sc = ax.scatter((x[sl, 0] - c[0]) / r1, (x[sl, 1] - c[1]) / r1, c=z[sl], cmap="viridis", s=18, vmin=0, vmax=10)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x / r1")
+    ax.set_ylabel("y / r1")
+    ax.set_title(f"Cross-section |z - z_c| < r1, phi={phi}, R={R:g} r1")
+    fig.colorbar(sc, ax=ax, label="n_c")
+    return save(fig, out, "coordination.png"), table
+
+
+def fig_fgro_vs_v(db, out):
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    r = rows(db, "SELECT phi, radius_r1 FROM collisions GROUP BY phi, radius_r1 ORDER BY phi, radius_r1 DESC")
+    if not r:
+        note(ax, "no collisions collected")
+        return save(fig, out, "fgro_vs_v.png")
+    phi, R = r[0]["phi"], r[0]["radius_r1"]
+    data = rows(db, "SELECT v_m_per_s, sample, f_gro FROM collisions WHERE phi=? AND radius_r1=? ORDER BY v_m_per_s", (phi, R))
+    vs = sorted({d["v_m_per_s"] for d in data})
+    for s in sorted({d["sample"] for d in data}):
+        pts = [(d["v_m_per_s"], d["f_gro"]) for d in data if d["sample"] == s]
+        ax.plot(*zip(*pts), "o", alpha=0.5, label=f"sample {s}")
+    ax.plot(vs, [np.mean([d["f_gro"] for d in data if d["v_m_per_s"] == v]) for v in vs], "k-", lw=2, label="mean")
+    ax.axhline(0.5, color="r", ls="--", lw=1)
+    ax.set_xscale("log")
+    ax.set_xlabel("impact velocity (m/s)")
+    ax.set_ylabel("growth efficiency f_gro")
+    ax.set_title(f"phi={phi}, R={R:g} r1")
+    ax.legend(fontsize=8)
+    return save(fig, out, "fgro_vs_v.png")
+
+
+def fig_maps(results, out):
+    per = results.get("per_phi", [])
+    means = results.get("mean_growth_efficiency", [])
+    n = max(1, len(per))
+    fig, axes = plt.subplots(1, n, figsize=(5.2 * n, 4.3), squeeze=False)
+    for ax, pa in zip(axes[0], per):
+        phi = pa["phi"]
+        pts = [m for m in means if m["phi"] == phi]
+        sc = ax.scatter([m["v_m_per_s"] for m in pts], [m["mass_g"] for m in pts], c=[m["f_gro_mean"] for m in pts],
+                        cmap="RdBu", vmin=-0.2, vmax=1.2, s=120, marker="s")
+        th = [(t["v_m_per_s"], t["m_crit_g"]) for t in pa["thresholds"] if t["m_crit_g"]]
+        if th:
+            ax.plot(*zip(*th), "k^-", label="m_crit (f=0.5)")
+        m1 = pa["fit"]["m_v1_g"]
+        if m1:
+            v = np.logspace(np.log10(min(m["v_m_per_s"] for m in pts)), np.log10(max(m["v_m_per_s"] for m in pts)), 50)
+            ax.plot(v, m1 * v ** (-4.0 / 3.0), "k--", label=f"fit m_v1={m1:.2e} g")
+        else:
+            above = all(t["above_grid"] for t in pa["thresholds"])
+            ax.text(0.03, 0.05, "no threshold in the grid: " + ("all stick" if above else "undefined"),
+                    transform=ax.transAxes, fontsize=8, bbox=dict(fc="#fff3cd"))
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        ax.set_xlabel("impact velocity (m/s)")
+        ax.set_ylabel("aggregate mass (g)")
+        ax.set_title(f"mean f_gro, phi={phi}")
+        if th or m1:
+            ax.legend(fontsize=8)
+        fig.colorbar(sc, ax=ax, label="mean f_gro")
+    if not per:
+        note(axes[0][0], "no collisions collected")
+    return save(fig, out, "fgro_maps.png")
+
+
+def fig_mv1(results, out):
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    pts = [(pa["phi"], pa["P_comp_Pa"], pa["fit"]["m_v1_g"]) for pa in results.get("per_phi", []) if pa["fit"]["m_v1_g"]]
+    if not pts:
+        for ax in axes:
+            note(ax, "no m_v1: no bouncing threshold inside this study's grid")
+        return save(fig, out, "m_v1.png")
+    phi, P, m = zip(*pts)
+    boot = {b["phi"]: b["m_v1_g"] for b in results.get("bootstrap", {}).get("m_v1", [])}
+    err = [[max(0, mm - (boot.get(p, {}).get("lo") or mm)) for p, mm in zip(phi, m)],
+           [max(0, (boot.get(p, {}).get("hi") or mm) - mm) for p, mm in zip(phi, m)]]
+    axes[0].errorbar(phi, m, yerr=err, fmt="o", capsize=3)
+    axes[1].errorbar(P, m, yerr=err, fmt="o", capsize=3)
+    law = results.get("m_v1_vs_phi", {})
+    if law.get("k") is not None:
+        g = np.linspace(min(phi) * 0.95, max(phi) * 1.05, 30)
+        axes[0].plot(g, 10 ** law["c_log10_g"] * g ** law["k"], "k--", label=f"k={law['k']:.2f}")
+        axes[0].legend()
+    lp = results.get("m_v1_vs_P_comp", {})
+    if lp.get("k_prime") is not None:
+        g = np.logspace(np.log10(min(P) * 0.9), np.log10(max(P) * 1.1), 30)
+        axes[1].plot(g, lp["A_g"] * (g / 1e5) ** lp["k_prime"], "k--", label=f"k'={lp['k_prime']:.2f}")
+        axes[1].legend()
+    for ax, lab in zip(axes, ["filling factor phi", "P_comp(phi) (Pa)"]):
+        ax.set_yscale("log")
+        ax.set_xlabel(lab)
+        ax.set_ylabel("m_v1 (g)")
+    axes[1].set_xscale("log")
+    if len(pts) < 2:
+        axes[0].set_title("one filling factor only: no phi law")
+    return save(fig, out, "m_v1.png")
+
+
+def fig_pressure(d, out, pressure_scale):
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    logs = sorted(glob.glob(os.path.join(d, "prep", "cell_s*.csv")))
+    if not logs:
+        note(ax, "no compression logs")
+        return save(fig, out, "pressure.png")
+    for p in logs:
+        with open(p) as f:
+            r = [x for x in csv.DictReader(f)]
+        phi = np.array([float(x["phi"]) for x in r])
+        P = np.array([float(x["pressure_Pa"]) for x in r])
+        ok = P > 0
+        ax.plot(phi[ok], P[ok], "-", lw=1, label=os.path.basename(p)[:-4])
+    g = np.linspace(0.05, 0.6, 200)
+    ax.plot(g, pressure_scale * (1 / g - 1 / PHI_MAX) ** -3, "k--", lw=2, label="P_comp (Tatsuuma+23)")
+    ax.set_yscale("log")
+    ax.set_xlabel("filling factor phi")
+    ax.set_ylabel("pressure (Pa)")
+    ax.set_title("Compression: virial pressure vs compressive strength")
+    ax.legend(fontsize=8)
+    return save(fig, out, "pressure.png")
+
+
+def chosen_runs(db):
+    r = rows(db, "SELECT phi, radius_r1 FROM collisions GROUP BY phi, radius_r1 ORDER BY phi, radius_r1 DESC")
+    if not r:
+        return []
+    phi, R = r[0]["phi"], r[0]["radius_r1"]
+    runs = rows(db, "SELECT v_m_per_s, run_dir FROM collisions WHERE phi=? AND radius_r1=? AND sample=1 ORDER BY v_m_per_s",
+                (phi, R))
+    if len(runs) > 3:
+        runs = [runs[0], runs[len(runs) // 2], runs[-1]]
+    return [(phi, R, x["v_m_per_s"], x["run_dir"]) for x in runs]
+
+
+def fig_energy(db, out):
+    runs = chosen_runs(db)
+    n = max(1, len(runs))
+    fig, axes = plt.subplots(2, n, figsize=(5 * n, 7), squeeze=False)
+    if not runs:
+        note(axes[0][0], "no collisions collected")
+        return save(fig, out, "energy.png")
+    for k, (phi, R, v, rd) in enumerate(runs):
+        with open(os.path.join(rd, "timeseries.csv")) as f:
+            r = list(csv.DictReader(f))
+        with open(os.path.join(rd, "summary.json")) as f:
+            s = json.load(f)
+        t = np.array([float(x["t_s"]) for x in r]) * 1e6
+        K = s["K_ini_J"]
+        col = lambda c: np.array([float(x[c]) for x in r]) / K  # noqa: E731
+        ax = axes[0][k]
+        ax.plot(t, np.array([float(x["delta_agg_m"]) for x in r]) * 1e6, "k-")
+        ax.set_ylabel("delta_agg (um)")
+        ax.set_title(f"phi={phi}, R={R:g} r1, v={v:.3g} m/s: {s['outcome']}")
+        ax2 = axes[1][k]
+        for c, lab in [("K_agg_J", "K_agg"), ("Delta_U_J", "Delta U"), ("E_dis_J", "E_dis"), ("E_dis_normal_J", "normal"),
+                       ("E_dis_slide_J", "sliding"), ("E_dis_roll_J", "rolling"), ("E_dis_twist_J", "twisting"),
+                       ("U_bind_J", "U_bind")]:
+            ax2.plot(t, col(c), label=lab, lw=1.2)
+        ax2.set_xlabel("t (us)")
+        ax2.set_ylabel("energy / K_ini")
+        ax2.legend(fontsize=7)
+        ph = s.get("phases") or {}
+        for key in ("t_contact_s", "t_max_compression_s", "t_max_K_after_s"):
+            if ph.get(key) is not None:
+                for a in (ax, ax2):
+                    a.axvline(ph[key] * 1e6, color="gray", ls=":", lw=1)
+    return save(fig, out, "energy.png")
+
+
+def fig_efficiencies(db, out):
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    r = rows(db, "SELECT phi, radius_r1 FROM collisions GROUP BY phi, radius_r1 ORDER BY phi, radius_r1 DESC")
+    if not r:
+        note(ax, "no collisions collected")
+        return save(fig, out, "efficiencies.png")
+    phi, R = r[0]["phi"], r[0]["radius_r1"]
+    d = rows(db, "SELECT v_m_per_s, AVG(compression_efficiency) c, AVG(transition_efficiency) t, "
+                 "AVG(stretching_dissipation_ratio) s FROM collisions WHERE phi=? AND radius_r1=? GROUP BY v_m_per_s "
+                 "ORDER BY v_m_per_s", (phi, R))
+    v = [x["v_m_per_s"] for x in d]
+    ax.plot(v, [x["c"] for x in d], "o-", label="compression  Delta U_max / K_ini")
+    ax.plot(v, [x["t"] for x in d], "s-", label="transition  K_pull,max / Delta U_max")
+    ax.plot(v, [x["s"] for x in d], "^-", label="stretching  E_dis,pull / Delta U_max")
+    ax.set_xscale("log")
+    ax.set_xlabel("impact velocity (m/s)")
+    ax.set_ylabel("ratio")
+    ax.set_title(f"Energy conversion, phi={phi}, R={R:g} r1")
+    ax.legend(fontsize=8)
+    return save(fig, out, "efficiencies.png")
+
+
+def fig_disk(out):
+    fig, ax = plt.subplots(figsize=(6.5, 4.4))
+    p = os.path.join(out, "disk.json")
+    if not os.path.exists(p):
+        note(ax, "no m_v1 from this study:\nthe disk application needs a bouncing threshold")
+        return save(fig, out, "disk.png"), None
+    with open(p) as f:
+        d = json.load(f)
+    ref = d.get("reference_curve", {})
+    if ref.get("R_um"):
+        ax.plot(ref["R_um"], ref["v_imp_m_s"], "k-", lw=2, label="v_imp (Brownian + OC07)")
+    for entry in d.get("results", []):
+        c = entry.get("curve", {})
+        if c.get("R_um"):
+            ax.plot(c["R_um"], c["v_bounce_m_s"], "--", label=f"v_bounce phi={entry['phi']}")
+        if entry.get("R_max_um"):
+            ax.axvline(entry["R_max_um"], ls=":", color="gray")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("aggregate radius (um)")
+    ax.set_ylabel("velocity (m/s)")
+    title = "Disk: collision velocity vs bouncing threshold"
+    if d.get("placeholder_disk"):
+        title += "\n(PLACEHOLDER disk parameters, not Ueda+24)"
+    ax.set_title(title, fontsize=10)
+    ax.legend(fontsize=8)
+    return save(fig, out, "disk.png"), d
+
+
+def main(argv):
+    d = argv[1]
+    out = os.path.join(d, "report")
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(d, "results.json")) as f:
+        results = json.load(f)
+    with open(os.path.join(d, "study.json")) as f:
+        study = json.load(f)
+    db = sqlite3.connect(os.path.join(d, "results.sqlite"))
+    mat = study["material"]
+    xi, g, r1 = mat["xi_crit_m"], mat["gamma_J_m2"], mat["r1_m"]
+    pressure_scale = 6 * math.pi ** 2 * g * r1 * xi / r1 ** 3
+    figs = []
+    name, coord = fig_coordination(d, out, study)
+    figs.append((name, "Coordination-number histograms of the relaxed spheres and a cross-section coloured by coordination."))
+    figs.append((fig_fgro_vs_v(db, out), "Growth efficiency against impact velocity for one (phi, R): samples and mean."))
+    figs.append((fig_maps(results, out), "Mean growth efficiency over (v, m) with the threshold m_crit and the fixed-slope fit."))
+    figs.append((fig_mv1(results, out), "m_v1 against filling factor and against compressive strength P_comp."))
+    figs.append((fig_pressure(d, out, pressure_scale), "Compression: virial pressure against P_comp(phi) of Tatsuuma et al. (2023)."))
+    figs.append((fig_energy(db, out), "Energy time series of chosen collisions: delta_agg, K_agg, Delta U, dissipation by channel, U_bind."))
+    figs.append((fig_efficiencies(db, out), "Conversion efficiencies against velocity (compression, transition, stretching)."))
+    name, disk = fig_disk(out)
+    figs.append((name, "Disk application: collision velocity of equal-sized aggregates against v_bounce(R)."))
+    runs = rows(db, "SELECT COUNT(*) n, SUM(outcome='stick') s, SUM(outcome='bounce') b, SUM(outcome='fragment') f, "
+                    "MAX(energy_error_rel) e FROM collisions")[0]
+    h = [f"<html><head><meta charset='utf-8'><title>dustagg study {html.escape(study['name'])}</title>",
+         "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}td,th{border:1px solid #ccc;padding:3px 8px}"
+         "table{border-collapse:collapse}img{max-width:100%}</style></head><body>",
+         f"<h1>Study {html.escape(study['name'])}</h1>",
+         f"<p>{runs['n']} collisions: {runs['s']} stick, {runs['b']} bounce, {runs['f']} fragment; worst energy error "
+         f"{(runs['e'] or 0):.2e} of K_ini. Code {html.escape(json.dumps(results.get('code')))}.</p>",
+         "<h2>Thresholds and fits</h2><table><tr><th>phi</th><th>P_comp (Pa)</th><th>m_v1 (g)</th><th>sigma_log (dex)</th>"
+         "<th>thresholds found</th></tr>"]
+    for pa in results.get("per_phi", []):
+        nth = sum(1 for t in pa["thresholds"] if t["m_crit_g"])
+        m1 = pa["fit"]["m_v1_g"]
+        h.append(f"<tr><td>{pa['phi']}</td><td>{pa['P_comp_Pa']:.3e}</td><td>{'%.3e' % m1 if m1 else 'none in grid'}</td>"
+                 f"<td>{pa['fit']['sigma_log_dex'] if pa['fit']['sigma_log_dex'] is not None else '-'}</td>"
+                 f"<td>{nth}/{len(pa['thresholds'])}</td></tr>")
+    h.append("</table>")
+    if coord:
+        h.append("<h2>Coordination</h2><table><tr><th>phi</th><th>R (r1)</th><th>samples</th><th>mean n_c</th><th>sd</th>"
+                 "<th>Arakawa+19 (cell)</th></tr>")
+        for phi, (mu, s, R, n) in sorted(coord.items()):
+            h.append(f"<tr><td>{phi}</td><td>{R:g}</td><td>{n}</td><td>{mu:.3f}</td><td>{s:.3f}</td>"
+                     f"<td>{2 + 9.38 * phi ** 1.62:.3f}</td></tr>")
+        h.append("</table>")
+    if disk:
+        h.append("<h2>Disk</h2>")
+        if disk.get("placeholder_disk"):
+            h.append("<p><b>Placeholder disk parameters</b> (PHYSICS.md A17), not the Ueda et al. (2024) IM Lup model.</p>")
+        h.append("<table><tr><th>phi</th><th>R_max (um)</th><th>v_imp(R_max) (m/s)</th></tr>")
+        for e in disk.get("results", []):
+            h.append(f"<tr><td>{e.get('phi')}</td><td>{e.get('R_max_um')}</td><td>{e.get('v_imp_at_R_max_m_s')}</td></tr>")
+        h.append("</table>")
+    for name, cap in figs:
+        h.append(f"<h2>{html.escape(cap)}</h2><img src='report/{name}' alt='{html.escape(cap)}'>")
+    h.append("</body></html>")
+    index = os.path.join(d, "index.html")
+    tmp = index + ".tmp"
+    with open(tmp, "w") as f:
+        f.write("\n".join(h))
+    os.replace(tmp, index)
+    print(index)
+
+
+if __name__ == "__main__":
+    main(sys.argv)

@@ -1,0 +1,63 @@
+// `dustagg report DIR`: the study's figures (matplotlib) and an index.html with its tables.
+#include <fmt/core.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "dustagg/cli/commands.hpp"
+#include "dustagg/io/input_error.hpp"
+#include "dustagg/study/collect.hpp"
+#include "dustagg/study/runner.hpp"
+
+namespace fs = std::filesystem;
+
+namespace dustagg::cli {
+
+namespace {
+std::string python_dir() {
+  if (const char* p = std::getenv("DUSTAGG_PYTHON_DIR")) return p;
+  return DUSTAGG_PYTHON_DIR;
+}
+
+int run_shell(const std::string& cmd) {
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 1;
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
+void add_report_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("report", "figures and index.html for a study directory");
+  auto dir = std::make_shared<std::string>();
+  cmd->add_option("DIR", *dir, "study directory")->required()->check(CLI::ExistingDirectory);
+  cmd->callback([dir] {
+    const fs::path d(*dir);
+    if (!fs::exists(d / "study.toml")) throw InputError(*dir, "is not a study directory (no study.toml)");
+    const StudySpec spec = read_study_file((d / "study.toml").string());
+    const CollectReport rep = collect_study(spec, *dir);
+    fs::create_directories(d / "report");
+    // The disk application with the study's own m_v1, when it found any.
+    const fs::path disk_json = d / "report" / "disk.json";
+    fs::remove(disk_json);
+    if (rep.results.contains("m_v1_g") && !rep.results["m_v1_g"].empty()) {
+      std::string c = quote(self_executable()) + " disk --results " + quote((d / "results.json").string()) + " --json";
+      if (!spec.disk_file.empty()) c += " --disk " + quote(spec.disk_file);
+      c += " > " + quote(disk_json.string() + ".tmp") + " && mv " + quote(disk_json.string() + ".tmp") + " " + quote(disk_json.string());
+      if (run_shell(c) != 0) fmt::print(stderr, "dustagg: warning: the disk application failed; its figure will say so\n");
+    }
+    const std::string py = "/usr/bin/python3";
+    if (!fs::exists(py)) throw InputError(py, "not found: install python3-matplotlib (apt-get install python3-matplotlib)");
+    const int rc = run_shell(quote(py) + " " + quote((fs::path(python_dir()) / "report.py").string()) + " " + quote(*dir));
+    if (rc != 0) throw InputError("report.py", fmt::format("failed (exit {}); is python3-matplotlib installed?", rc));
+  });
+}
+
+}  // namespace dustagg::cli

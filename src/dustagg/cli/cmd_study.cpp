@@ -1,0 +1,178 @@
+// `dustagg study run|task|slurm|collect`: a whole study from one TOML file.
+#include <fmt/core.h>
+#include <mpi.h>
+
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <numbers>
+#include <sstream>
+
+#include "dustagg/build/sphere_cut.hpp"
+#include "dustagg/cli/commands.hpp"
+#include "dustagg/io/atomic_file.hpp"
+#include "dustagg/io/input_error.hpp"
+#include "dustagg/study/collect.hpp"
+#include "dustagg/study/runner.hpp"
+#include "dustagg/study/slurm.hpp"
+
+namespace fs = std::filesystem;
+
+namespace dustagg::cli {
+
+namespace {
+std::atomic<bool> g_study_stop{false};
+extern "C" void on_study_signal(int) { g_study_stop.store(true); }
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string material_toml(const Material& m) {
+  return fmt::format("# written by dustagg study: the study's material, keys carry units\n[material]\nname = \"{}\"\n"
+                     "r1_m = {:.17g}\nrho_kg_m3 = {:.17g}\ngamma_J_m2 = {:.17g}\npoisson = {:.17g}\nyoung_Pa = {:.17g}\n"
+                     "xi_crit_m = {:.17g}\ntwist_stiffness = \"{}\"\n",
+                     m.name, m.r1_m, m.rho_kg_m3, m.gamma_J_m2, m.poisson, m.young_Pa, m.xi_crit_m, to_string(m.twist));
+}
+
+// Problems a study would only meet hours in: refuse them before anything runs.
+void validate_grid(const StudySpec& s, const std::string& file) {
+  for (const auto& [phi, radii] : s.radii_r1) {
+    const double L = std::cbrt(s.bcca_monomers * 4.0 * std::numbers::pi / 3.0 / phi);  // cell side, r1
+    for (double R : radii)
+      if (R > kMaxRadiusInCells * L)
+        throw InputError(file + ": [grid.radii_r1]", fmt::format("radius {} r1 at phi {} is larger than the compressed cell "
+                                                                 "(side {:.1f} r1) can tile: at most {:.1f} r1",
+                                                                 R, phi, L, kMaxRadiusInCells * L));
+  }
+}
+
+// Creates or checks the study directory: it must hold this study (same resolved spec) or nothing.
+StudySpec prepare_directory(const std::string& file, const std::string& dir, bool force) {
+  const StudySpec spec = read_study_file(file);
+  validate_grid(spec, file);
+  const std::string resolved = study_json(spec).dump(2) + "\n";
+  const fs::path recorded = fs::path(dir) / "study.json";
+  if (fs::exists(recorded) && read_text(recorded.string()) != resolved && !force)
+    throw InputError(dir, "holds a different study (its study.json differs from " + file +
+                              "); use another directory, or --force to reuse the finished tasks that still match");
+  fs::create_directories(fs::path(dir) / "prep");
+  fs::create_directories(fs::path(dir) / "runs");
+  write_text_atomically(recorded.string(), resolved);
+  write_text_atomically((fs::path(dir) / "study.toml").string(), read_text(file));
+  write_text_atomically(material_path(dir), material_toml(spec.material));
+  return spec;
+}
+
+StudySpec recorded_spec(const std::string& dir) {
+  const fs::path p = fs::path(dir) / "study.toml";
+  if (!fs::exists(p)) throw InputError(dir, "is not a study directory (no study.toml): run `dustagg study run` first");
+  return read_study_file(p.string());
+}
+
+void print_collect(const CollectReport& r, const std::string& dir) {
+  fmt::print("collected {} collisions ({} missing) and {} spheres into {}\n", r.collisions, r.missing, r.spheres,
+             (fs::path(dir) / "results.sqlite").string());
+  if (r.results.contains("m_v1_g"))
+    for (const auto& [phi, m] : r.results["m_v1_g"].items()) fmt::print("  phi {}: m_v1 = {:.3e} g\n", phi, m.get<double>());
+}
+}  // namespace
+
+void add_study_command(CLI::App& app) {
+  auto* study = app.add_subcommand("study", "run, collect and schedule parameter studies");
+  study->require_subcommand(1);
+
+  struct RunArgs { std::string file, dir; int jobs = 1; bool mpi = false, force = false, quiet = false; };
+  auto ra = std::make_shared<RunArgs>();
+  auto* run = study->add_subcommand("run", "run what is missing of a study (resumes; finished tasks are skipped)");
+  run->add_option("STUDY", ra->file, "study file (TOML)")->required()->check(CLI::ExistingFile);
+  run->add_option("-o,--output", ra->dir, "study directory")->required();
+  run->add_option("--jobs", ra->jobs, "tasks run at once on this machine")->capture_default_str();
+  run->add_flag("--mpi", ra->mpi, "MPI task farm: launch with mpirun -np N; rank 0 hands tasks to the others");
+  run->add_flag("--force", ra->force, "reuse a directory that holds a different study");
+  run->add_flag("-q,--quiet", ra->quiet, "no progress display");
+  run->callback([ra] {
+    if (ra->jobs < 1) throw InputError("--jobs", "must be at least 1");
+    int rank = 0;
+    if (ra->mpi) {
+      MPI_Init(nullptr, nullptr);
+      MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    }
+    StudySpec spec;
+    if (rank == 0) spec = prepare_directory(ra->file, ra->dir, ra->force);
+    if (ra->mpi) MPI_Barrier(MPI_COMM_WORLD);
+    if (rank != 0) spec = recorded_spec(ra->dir);
+    const auto tasks = plan_study(spec, ra->dir);
+    RunnerOptions opt;
+    opt.jobs = ra->jobs;
+    opt.program = self_executable();
+    opt.log_dir = (fs::path(ra->dir) / "logs").string();
+    opt.progress = !ra->quiet && rank == 0;
+    std::signal(SIGINT, on_study_signal);
+    std::signal(SIGTERM, on_study_signal);
+    const RunnerReport r = ra->mpi ? run_tasks_mpi(tasks, opt, g_study_stop) : run_tasks_locally(tasks, opt, g_study_stop);
+    if (ra->mpi) MPI_Finalize();
+    if (rank != 0) return;
+    fmt::print("study {}: {} tasks, {} already done, {} run now, {} failed, {} not run (after a failure)\n", spec.name,
+               tasks.size(), r.already_done, r.ran, r.failed, r.skipped_after_failure);
+    for (const auto& id : r.failed_ids) fmt::print("  failed: {} (log: {})\n", id, (fs::path(opt.log_dir) / (id + ".log")).string());
+    if (r.interrupted) { fmt::print("interrupted: rerun the same command to resume\n"); std::exit(130); }
+    if (r.failed) std::exit(1);
+    print_collect(collect_study(spec, ra->dir), ra->dir);
+  });
+
+  struct TaskArgs { std::string file, dir, stage; long index = -1; };
+  auto ta = std::make_shared<TaskArgs>();
+  auto* task = study->add_subcommand("task", "run one task of a study (the Slurm array entry point)");
+  task->add_option("STUDY", ta->file, "study file (TOML)")->required()->check(CLI::ExistingFile);
+  task->add_option("-o,--output", ta->dir, "study directory")->required();
+  task->add_option("--stage", ta->stage, "bcca, compress, sphere or collide")->required();
+  task->add_option("--index", ta->index, "index of the task within its stage")->required();
+  task->callback([ta] {
+    const StudySpec spec = prepare_directory(ta->file, ta->dir, false);
+    const auto tasks = plan_study(spec, ta->dir);
+    const auto ids = tasks_of_stage(tasks, stage_from_string(ta->stage));
+    if (ta->index < 0 || static_cast<std::size_t>(ta->index) >= ids.size())
+      throw InputError("--index", fmt::format("stage {} has tasks 0..{}", ta->stage, static_cast<long>(ids.size()) - 1));
+    RunnerOptions opt;
+    opt.program = self_executable();
+    opt.log_dir = (fs::path(ta->dir) / "logs").string();
+    const StudyTask& t = tasks[ids[static_cast<std::size_t>(ta->index)]];
+    const int rc = run_task_now(t, opt);
+    fmt::print("{}: {}\n", t.id, rc == 0 ? "done" : fmt::format("failed (exit {}), see logs/{}.log", rc, t.id));
+    if (rc != 0) std::exit(rc);
+  });
+
+  struct SlurmArgs { std::string file, dir, script, partition, time = "24:00:00"; int cpus = 2; };
+  auto sa = std::make_shared<SlurmArgs>();
+  auto* slurm = study->add_subcommand("slurm", "write Slurm job-array scripts that run the study stage by stage");
+  slurm->add_option("STUDY", sa->file, "study file (TOML)")->required()->check(CLI::ExistingFile);
+  slurm->add_option("-o,--output", sa->dir, "study directory")->required();
+  slurm->add_option("--partition", sa->partition, "Slurm partition");
+  slurm->add_option("--time", sa->time, "time limit per array task")->capture_default_str();
+  slurm->add_option("--cpus", sa->cpus, "CPUs (OpenMP threads) per array task")->capture_default_str();
+  slurm->callback([sa] {
+    const StudySpec spec = prepare_directory(sa->file, sa->dir, false);
+    SlurmOptions so;
+    so.partition = sa->partition;
+    so.time = sa->time;
+    so.cpus = sa->cpus;
+    so.program = self_executable();
+    so.study_file = fs::absolute(sa->file).string();
+    const std::string submit = write_slurm_scripts(spec, fs::absolute(sa->dir).string(), so);
+    fmt::print("wrote {}; submit with: bash {}\n", submit, submit);
+  });
+
+  auto cdir = std::make_shared<std::string>();
+  auto* collect = study->add_subcommand("collect", "gather a study's runs into results.sqlite, results.csv and results.json");
+  collect->add_option("DIR", *cdir, "study directory")->required()->check(CLI::ExistingDirectory);
+  collect->callback([cdir] { print_collect(collect_study(recorded_spec(*cdir), *cdir), *cdir); });
+}
+
+}  // namespace dustagg::cli

@@ -1,0 +1,143 @@
+#include "dustagg/study/collect.hpp"
+
+#include <fmt/format.h>
+#include <sqlite3.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "dustagg/io/aggregate_file.hpp"
+#include "dustagg/io/atomic_file.hpp"
+#include "dustagg/io/manifest.hpp"
+#include "dustagg/study/analysis.hpp"
+#include "dustagg/study/tasks.hpp"
+
+namespace fs = std::filesystem;
+
+namespace dustagg {
+
+namespace {
+
+class Db {
+ public:
+  explicit Db(const std::string& path) {
+    if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) throw std::runtime_error(path + ": cannot open database");
+  }
+  ~Db() { sqlite3_close(db_); }
+  Db(const Db&) = delete;
+  Db& operator=(const Db&) = delete;
+  void exec(const std::string& sql) {
+    char* err = nullptr;
+    if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+      const std::string m = err ? err : "?";
+      sqlite3_free(err);
+      throw std::runtime_error("sqlite: " + m);
+    }
+  }
+  sqlite3* get() { return db_; }
+
+ private:
+  sqlite3* db_ = nullptr;
+};
+
+struct Stmt {
+  sqlite3_stmt* s = nullptr;
+  Stmt(sqlite3* db, const char* sql) {
+    if (sqlite3_prepare_v2(db, sql, -1, &s, nullptr) != SQLITE_OK) throw std::runtime_error(std::string("sqlite: ") + sqlite3_errmsg(db));
+  }
+  ~Stmt() { sqlite3_finalize(s); }
+  void bind(int i, double v) { sqlite3_bind_double(s, i, v); }
+  void bind(int i, int64_t v) { sqlite3_bind_int64(s, i, v); }
+  void bind(int i, const std::string& v) { sqlite3_bind_text(s, i, v.c_str(), -1, SQLITE_TRANSIENT); }
+  void run() {
+    if (sqlite3_step(s) != SQLITE_DONE) throw std::runtime_error("sqlite: insert failed");
+    sqlite3_reset(s);
+  }
+};
+
+double num(const nlohmann::json& j, const char* a, const char* b = nullptr) {
+  const nlohmann::json* p = &j;
+  if (!p->contains(a)) return NAN;
+  p = &(*p)[a];
+  if (b) { if (!p->contains(b)) return NAN; p = &(*p)[b]; }
+  return p->is_number() ? p->get<double>() : NAN;
+}
+
+}  // namespace
+
+CollectReport collect_study(const StudySpec& spec, const std::string& dir) {
+  const auto tasks = plan_study(spec, dir);
+  const MaterialConstants mc = derive_constants(spec.material);
+  CollectReport rep;
+  const std::string db_path = (fs::path(dir) / "results.sqlite").string();
+  Db db(db_path);
+  db.exec("CREATE TABLE IF NOT EXISTS collisions (phi REAL, radius_r1 REAL, v_m_per_s REAL, sample INTEGER, "
+          "monomers_1 INTEGER, monomers_2 INTEGER, mass_g REAL, f_gro REAL, f_gro_footnote REAL, outcome TEXT, "
+          "n_largest INTEGER, n_clusters INTEGER, energy_error_rel REAL, compression_efficiency REAL, "
+          "transition_efficiency REAL, stretching_dissipation_ratio REAL, delta_U_max_J REAL, K_ini_J REAL, "
+          "t_contact_s REAL, t_max_compression_s REAL, steps INTEGER, wall_s REAL, run_dir TEXT, "
+          "PRIMARY KEY (phi, radius_r1, v_m_per_s, sample))");
+  db.exec("CREATE TABLE IF NOT EXISTS spheres (phi REAL, radius_r1 REAL, sample INTEGER, monomers INTEGER, "
+          "contacts INTEGER, mean_coordination REAL, path TEXT, PRIMARY KEY (phi, radius_r1, sample))");
+  db.exec("BEGIN");
+  Stmt ins(db.get(), "INSERT OR REPLACE INTO collisions VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+  Stmt sph(db.get(), "INSERT OR REPLACE INTO spheres VALUES (?,?,?,?,?,?,?)");
+  std::vector<CollisionRecord> records;
+  std::ostringstream csv;
+  csv << "phi,radius_r1,v_m_per_s,sample,monomers_1,monomers_2,mass_g,f_gro,f_gro_footnote,outcome,energy_error_rel,"
+         "compression_efficiency,transition_efficiency,stretching_dissipation_ratio,run_dir\n";
+  for (const StudyTask& t : tasks) {
+    if (t.stage == Stage::Sphere && task_done(t)) {
+      const AggregateFile f = read_aggregate_file(t.done_file);
+      const double n = static_cast<double>(f.agg.size());
+      sph.bind(1, t.phi); sph.bind(2, t.radius_r1); sph.bind(3, static_cast<int64_t>(t.sample));
+      sph.bind(4, static_cast<int64_t>(f.agg.size())); sph.bind(5, static_cast<int64_t>(f.agg.contacts.size()));
+      sph.bind(6, n > 0 ? 2.0 * f.agg.contacts.size() / n : 0.0); sph.bind(7, t.done_file);
+      sph.run();
+      ++rep.spheres;
+    }
+    if (t.stage != Stage::Collide) continue;
+    if (!task_done(t)) { ++rep.missing; continue; }
+    std::ifstream in(t.done_file);
+    const auto s = nlohmann::json::parse(in);
+    CollisionRecord r;
+    r.phi = t.phi; r.radius_r1 = t.radius_r1; r.v_m_s = t.v_m_s; r.sample = t.sample;
+    r.monomers = s["monomers"]["body1"].get<double>();
+    r.mass_g = r.monomers * mc.m1_kg * 1e3;
+    r.f_gro = s["f_gro"].get<double>();
+    const std::string run_dir = fs::path(t.done_file).parent_path().string();
+    ins.bind(1, t.phi); ins.bind(2, t.radius_r1); ins.bind(3, t.v_m_s); ins.bind(4, static_cast<int64_t>(t.sample));
+    ins.bind(5, s["monomers"]["body1"].get<int64_t>()); ins.bind(6, s["monomers"]["body2"].get<int64_t>());
+    ins.bind(7, r.mass_g); ins.bind(8, r.f_gro); ins.bind(9, num(s, "f_gro_at_footnote_time"));
+    ins.bind(10, s["outcome"].get<std::string>()); ins.bind(11, s["n_largest"].get<int64_t>());
+    ins.bind(12, s["n_clusters"].get<int64_t>()); ins.bind(13, num(s, "energy_error_rel"));
+    ins.bind(14, num(s, "ratios", "compression_efficiency")); ins.bind(15, num(s, "ratios", "transition_efficiency"));
+    ins.bind(16, num(s, "ratios", "stretching_dissipation_ratio")); ins.bind(17, num(s, "ratios", "Delta_U_max_J"));
+    ins.bind(18, num(s, "K_ini_J")); ins.bind(19, num(s, "phases", "t_contact_s"));
+    ins.bind(20, num(s, "phases", "t_max_compression_s")); ins.bind(21, s["steps"].get<int64_t>());
+    ins.bind(22, num(s, "wall_s")); ins.bind(23, run_dir);
+    ins.run();
+    csv << fmt::format("{},{},{},{},{},{},{:.6e},{:.6f},{:.6f},{},{:.3e},{:.6f},{:.6f},{:.6f},{}\n", t.phi, t.radius_r1,
+                       t.v_m_s, t.sample, s["monomers"]["body1"].get<int64_t>(), s["monomers"]["body2"].get<int64_t>(),
+                       r.mass_g, r.f_gro, num(s, "f_gro_at_footnote_time"), s["outcome"].get<std::string>(),
+                       num(s, "energy_error_rel"), num(s, "ratios", "compression_efficiency"),
+                       num(s, "ratios", "transition_efficiency"), num(s, "ratios", "stretching_dissipation_ratio"), run_dir);
+    records.push_back(r);
+    ++rep.collisions;
+  }
+  db.exec("COMMIT");
+  write_text_atomically((fs::path(dir) / "results.csv").string(), csv.str());
+  rep.results = analyse_study(spec, records);
+  rep.results["study"] = spec.name;
+  rep.results["code"] = code_json();
+  rep.results["collisions_collected"] = rep.collisions;
+  rep.results["collisions_missing"] = rep.missing;
+  write_text_atomically((fs::path(dir) / "results.json").string(), rep.results.dump(2) + "\n");
+  return rep;
+}
+
+}  // namespace dustagg

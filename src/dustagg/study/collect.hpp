@@ -1,0 +1,20 @@
+#pragma once
+// Gathers a study directory into results.sqlite (one row per collision, one per sphere; rows are
+// keyed by their grid point, so collecting twice never duplicates), a CSV export, and the
+// analyses of PHYSICS.md 8.1-8.4 as results.json.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "dustagg/study/study_file.hpp"
+
+namespace dustagg {
+
+struct CollectReport {
+  std::size_t collisions = 0, spheres = 0, missing = 0;
+  nlohmann::json results;  // what results.json holds
+};
+
+CollectReport collect_study(const StudySpec& spec, const std::string& dir);
+
+}  // namespace dustagg

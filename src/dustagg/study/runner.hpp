@@ -1,0 +1,37 @@
+#pragma once
+// Runs a study's missing tasks: a local pool of N workers, or an MPI task farm in which rank 0
+// hands tasks to the other ranks. Each task is one dustagg process with its own log file; a
+// finished task is never run again, an interrupted one resumes (its command checkpoints).
+#include <atomic>
+#include <string>
+#include <vector>
+
+#include "dustagg/study/tasks.hpp"
+
+namespace dustagg {
+
+struct RunnerOptions {
+  int jobs = 1;
+  std::string program;   // the dustagg executable
+  std::string log_dir;
+  bool progress = true;
+};
+
+struct RunnerReport {
+  std::size_t already_done = 0, ran = 0, failed = 0, skipped_after_failure = 0;
+  std::vector<std::string> failed_ids;
+  bool interrupted = false;
+};
+
+RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const RunnerOptions& opt,
+                               const std::atomic<bool>& stop);
+// Call from every rank after MPI_Init; rank 0 schedules, the others execute.
+RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop);
+
+// Runs one task in the foreground (the Slurm array entry point); returns the exit status.
+int run_task_now(const StudyTask& task, const RunnerOptions& opt);
+
+// The path of the running executable (for launching tasks).
+std::string self_executable();
+
+}  // namespace dustagg

@@ -1,0 +1,19 @@
+#pragma once
+// Slurm job arrays for a study: one array per stage, each waiting for the previous one; every
+// array task runs `dustagg study task ... --stage S --index $SLURM_ARRAY_TASK_ID`, which skips
+// finished work and resumes interrupted work, exactly as `study run` does.
+#include <string>
+
+#include "dustagg/study/study_file.hpp"
+
+namespace dustagg {
+
+struct SlurmOptions {
+  std::string partition, time = "24:00:00", program, study_file;
+  int cpus = 2;
+};
+
+// Writes DIR/slurm/<stage>.sbatch and DIR/slurm/submit.sh; returns the path of submit.sh.
+std::string write_slurm_scripts(const StudySpec& spec, const std::string& dir, const SlurmOptions& opt);
+
+}  // namespace dustagg

@@ -1,0 +1,223 @@
+#include "dustagg/study/study_file.hpp"
+
+#include <toml++/toml.h>
+
+#include <cmath>
+#include <set>
+
+#include "dustagg/io/input_error.hpp"
+#include "dustagg/io/material_file.hpp"
+
+namespace dustagg {
+
+namespace {
+
+// Closest known key, to suggest a fix for a misspelling.
+std::string suggestion(const std::string& key, const std::set<std::string>& known) {
+  auto dist = [](const std::string& a, const std::string& b) {
+    std::vector<std::size_t> d(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+      std::size_t prev = d[0];
+      d[0] = i;
+      for (std::size_t j = 1; j <= b.size(); ++j) {
+        const std::size_t cur = d[j];
+        d[j] = std::min({d[j] + 1, d[j - 1] + 1, prev + (a[i - 1] == b[j - 1] ? 0 : 1)});
+        prev = cur;
+      }
+    }
+    return d[b.size()];
+  };
+  std::string best;
+  std::size_t bd = 4;
+  for (const auto& k : known) {
+    const std::size_t dd = dist(key, k);
+    if (dd < bd) { bd = dd; best = k; }
+  }
+  return best.empty() ? "" : " (did you mean '" + best + "'?)";
+}
+
+struct Reader {
+  std::string file;
+  void check_keys(const toml::table& t, const std::string& table, const std::set<std::string>& known) const {
+    for (const auto& [k, v] : t) {
+      (void)v;
+      const std::string key(k.str());
+      if (!known.count(key))
+        throw InputError(file + ": [" + table + "]", "unknown key '" + key + "'" + suggestion(key, known));
+    }
+  }
+  std::string where(const std::string& table, const std::string& key) const { return file + ": [" + table + "]." + key; }
+  double number(const toml::table& t, const std::string& table, const std::string& key, double def, bool required = false) const {
+    const toml::node* n = t.get(key);
+    if (!n) {
+      if (required) throw InputError(where(table, key), "missing");
+      return def;
+    }
+    if (!n->is_number()) throw InputError(where(table, key), "must be a number");
+    const double v = *n->value<double>();
+    if (!std::isfinite(v)) throw InputError(where(table, key), "must be finite");
+    return v;
+  }
+  double positive(const toml::table& t, const std::string& table, const std::string& key, double def, bool required = false) const {
+    const double v = number(t, table, key, def, required);
+    if (!(v > 0)) throw InputError(where(table, key), "must be positive");
+    return v;
+  }
+  std::vector<double> numbers(const toml::table& t, const std::string& table, const std::string& key, bool required) const {
+    const toml::node* n = t.get(key);
+    std::vector<double> out;
+    if (!n) {
+      if (required) throw InputError(where(table, key), "missing");
+      return out;
+    }
+    const toml::array* a = n->as_array();
+    if (!a) throw InputError(where(table, key), "must be an array of numbers");
+    for (const auto& e : *a) {
+      if (!e.is_number()) throw InputError(where(table, key), "must be an array of numbers");
+      const double v = *e.value<double>();
+      if (!(std::isfinite(v) && v > 0)) throw InputError(where(table, key), "entries must be positive and finite");
+      out.push_back(v);
+    }
+    return out;
+  }
+  bool flag(const toml::table& t, const std::string& table, const std::string& key, bool def) const {
+    const toml::node* n = t.get(key);
+    if (!n) return def;
+    if (!n->is_boolean()) throw InputError(where(table, key), "must be true or false");
+    return *n->value<bool>();
+  }
+  const toml::table& sub(const toml::table& root, const std::string& name, bool required) const {
+    static const toml::table empty;
+    const toml::node* n = root.get(name);
+    if (!n) {
+      if (required) throw InputError(file, "missing table [" + name + "]");
+      return empty;
+    }
+    if (!n->is_table()) throw InputError(file + ": " + name, "must be a table");
+    return *n->as_table();
+  }
+};
+
+}  // namespace
+
+std::vector<double> paper_velocity_grid(int count, double base, double step) {
+  std::vector<double> v;
+  for (int i = 0; i < count; ++i) v.push_back(base * std::pow(10.0, step * i));
+  return v;
+}
+
+StudySpec read_study_file(const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(path + ":" + std::to_string(e.source().begin.line), "not valid TOML: " + std::string(e.description()));
+  }
+  Reader r{path};
+  r.check_keys(root, "top level", {"study", "material", "grid", "preparation", "collision", "analysis"});
+  StudySpec s;
+  const auto& st = r.sub(root, "study", true);
+  r.check_keys(st, "study", {"name", "seed", "samples", "bcca_monomers", "material_preset"});
+  const toml::node* name = st.get("name");
+  if (!name || !name->is_string()) throw InputError(r.where("study", "name"), "missing (a string)");
+  s.name = *name->value<std::string>();
+  s.seed = static_cast<uint64_t>(r.positive(st, "study", "seed", 1));
+  s.samples = static_cast<int>(r.positive(st, "study", "samples", 4));
+  s.bcca_monomers = static_cast<std::size_t>(r.positive(st, "study", "bcca_monomers", 16384));
+  if (s.bcca_monomers & (s.bcca_monomers - 1)) throw InputError(r.where("study", "bcca_monomers"), "must be a power of two");
+  if (const toml::node* mp = st.get("material_preset")) {
+    if (!mp->is_string()) throw InputError(r.where("study", "material_preset"), "must be a string");
+    s.material = material_preset(*mp->value<std::string>());
+  }
+  if (root.get("material")) {
+    if (st.get("material_preset")) throw InputError(path, "give either [study].material_preset or a [material] table, not both");
+    s.material = parse_material(r.sub(root, "material", true), path + ": [material]");
+  }
+
+  const auto& g = r.sub(root, "grid", true);
+  r.check_keys(g, "grid", {"filling_factors", "radii_r1", "velocities_m_per_s", "velocity_count"});
+  s.filling_factors = r.numbers(g, "grid", "filling_factors", true);
+  if (s.filling_factors.empty()) throw InputError(r.where("grid", "filling_factors"), "empty grid");
+  for (double phi : s.filling_factors)
+    if (!(phi < 0.74)) throw InputError(r.where("grid", "filling_factors"), "filling factors must lie in (0, 0.74)");
+  const auto& radii = r.sub(g, "radii_r1", true);
+  std::set<std::string> phi_keys;
+  for (double phi : s.filling_factors) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", phi);
+    phi_keys.insert(buf);
+  }
+  r.check_keys(radii, "grid.radii_r1", phi_keys);
+  for (double phi : s.filling_factors) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", phi);
+    auto v = r.numbers(radii, "grid.radii_r1", buf, true);
+    if (v.empty()) throw InputError(r.where("grid.radii_r1", buf), "empty grid");
+    s.radii_r1[phi] = v;
+  }
+  if (g.get("velocities_m_per_s")) {
+    s.velocities_m_s = r.numbers(g, "grid", "velocities_m_per_s", true);
+  } else {
+    const double n = r.positive(g, "grid", "velocity_count", 11);
+    s.velocities_m_s = paper_velocity_grid(static_cast<int>(n));
+  }
+  if (s.velocities_m_s.empty()) throw InputError(r.where("grid", "velocities_m_per_s"), "empty grid");
+
+  const auto& p = r.sub(root, "preparation", false);
+  r.check_keys(p, "preparation", {"strain_rate", "relax_fast"});
+  s.strain_rate = r.positive(p, "preparation", "strain_rate", s.strain_rate);
+  s.relax_fast = r.flag(p, "preparation", "relax_fast", false);
+
+  const auto& c = r.sub(root, "collision", false);
+  r.check_keys(c, "collision", {"dt", "end_coefficient", "stop_when_separated", "snapshot_every"});
+  s.dt = r.positive(c, "collision", "dt", s.dt);
+  s.end_coefficient = r.positive(c, "collision", "end_coefficient", s.end_coefficient);
+  s.stop_when_separated = r.flag(c, "collision", "stop_when_separated", false);
+  s.snapshot_every = static_cast<int64_t>(r.number(c, "collision", "snapshot_every", 0));
+
+  const auto& a = r.sub(root, "analysis", false);
+  r.check_keys(a, "analysis", {"threshold", "fit_v_max_m_per_s", "bootstrap", "coordination_radius_r1", "disk_file"});
+  s.threshold = r.positive(a, "analysis", "threshold", 0.5);
+  s.fit_v_max_m_s = r.positive(a, "analysis", "fit_v_max_m_per_s", 10.0);
+  s.bootstrap = static_cast<int>(r.number(a, "analysis", "bootstrap", 200));
+  s.coordination_radius_r1 = r.number(a, "analysis", "coordination_radius_r1", 0);
+  if (const toml::node* d = a.get("disk_file")) {
+    if (!d->is_string()) throw InputError(r.where("analysis", "disk_file"), "must be a string");
+    s.disk_file = *d->value<std::string>();
+  }
+  return s;
+}
+
+nlohmann::json study_json(const StudySpec& s) {
+  nlohmann::json radii = nlohmann::json::object();
+  for (const auto& [phi, rs] : s.radii_r1) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", phi);
+    radii[buf] = rs;
+  }
+  return {{"name", s.name},
+          {"material", {{"name", s.material.name}, {"r1_m", s.material.r1_m}, {"rho_kg_m3", s.material.rho_kg_m3},
+                        {"gamma_J_m2", s.material.gamma_J_m2}, {"poisson", s.material.poisson},
+                        {"young_Pa", s.material.young_Pa}, {"xi_crit_m", s.material.xi_crit_m},
+                        {"twist_stiffness", to_string(s.material.twist)}}},
+          {"bcca_monomers", s.bcca_monomers},
+          {"samples", s.samples},
+          {"seed", s.seed},
+          {"filling_factors", s.filling_factors},
+          {"radii_r1", radii},
+          {"velocities_m_per_s", s.velocities_m_s},
+          {"strain_rate", s.strain_rate},
+          {"relax_fast", s.relax_fast},
+          {"dt", s.dt},
+          {"end_coefficient", s.end_coefficient},
+          {"stop_when_separated", s.stop_when_separated},
+          {"snapshot_every", s.snapshot_every},
+          {"threshold", s.threshold},
+          {"fit_v_max_m_per_s", s.fit_v_max_m_s},
+          {"bootstrap", s.bootstrap},
+          {"coordination_radius_r1", s.coordination_radius_r1},
+          {"disk_file", s.disk_file}};
+}
+
+}  // namespace dustagg

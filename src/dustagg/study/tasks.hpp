@@ -1,0 +1,35 @@
+#pragma once
+// A study as a list of tasks, each one dustagg command with its outputs: the BCCA samples, their
+// compression, the cut and relaxed spheres, and every collision. A task is done when its final
+// output exists (every command writes atomically), so rerunning a study skips what is finished.
+#include <string>
+#include <vector>
+
+#include "dustagg/study/study_file.hpp"
+
+namespace dustagg {
+
+enum class Stage { Bcca, Compress, Sphere, Collide };
+const char* to_string(Stage s);
+Stage stage_from_string(const std::string& s);
+
+struct StudyTask {
+  std::string id;                   // unique, also the log file name
+  Stage stage;
+  std::vector<std::string> args;    // dustagg arguments (without the program name)
+  std::string done_file;            // exists <=> the task is finished
+  std::vector<std::size_t> deps;    // indices of tasks that must finish first
+  // Grid coordinates (collisions and spheres), for collect and the report.
+  double phi = 0, radius_r1 = 0, v_m_s = 0;
+  int sample = 0;
+};
+
+std::vector<StudyTask> plan_study(const StudySpec& spec, const std::string& dir);
+bool task_done(const StudyTask& t);
+std::vector<std::size_t> tasks_of_stage(const std::vector<StudyTask>& tasks, Stage s);
+
+// File names shared by the planner, collect and the report.
+std::string phi_tag(double phi);
+std::string material_path(const std::string& dir);
+
+}  // namespace dustagg
