@@ -24,3 +24,11 @@ foreach(t ${cli_tests})
   add_test(NAME cli.${name} COMMAND bash ${t} $<TARGET_FILE:dustagg> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${name} PROPERTIES LABELS integration)
 endforeach()
+
+# Long physics runs (minutes), run on request: `make validation` (ctest -L validation).
+file(GLOB validation_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.sh)
+foreach(t ${validation_tests})
+  get_filename_component(name ${t} NAME_WE)
+  add_test(NAME validation.${name} COMMAND bash ${t} $<TARGET_FILE:dustagg> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(validation.${name} PROPERTIES LABELS validation TIMEOUT 3600)
+endforeach()
