@@ -109,7 +109,7 @@ for s in $(seq 1 "$samples"); do
     t0=$(now)
     "$bin" compress "$input" --phi 0.4,0.45,0.5 "${rate_opt[@]}" "${thr_opt[@]}" -o "$c"
     t1=$(now)
-    record compress "$s" "0.4,0.45,0.5" "" "$monomers" "$t0" "$t1"
+    record compress "$s" "0.4/0.45/0.5" "" "$monomers" "$t0" "$t1"
   fi
   for phi in 0.4 0.45 0.5; do
     for R in $(radii_for $phi); do

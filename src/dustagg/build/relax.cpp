@@ -35,9 +35,25 @@ Vec3 solve3(const double a[3][3], const Vec3& b) {
   return x;
 }
 
-double kinetic_energy(const System& sys) {
-  const EnergyBooks e = sys.energy();
-  return e.kinetic();
+// Kinetic energy per monomer of the largest component in its own centre-of-mass frame. Fragments
+// that broke off keep their flight energy for ever (nothing damps free motion), so counting them
+// would stop the criterion from ever being met; they are dropped at the end anyway.
+double internal_kinetic_energy_per_monomer(const System& sys) {
+  const Particles& p = sys.particles();
+  std::size_t ncomp = 0;
+  const auto label = component_labels(p.size(), sys.contacts(), &ncomp);
+  std::vector<std::size_t> size(ncomp, 0);
+  for (std::size_t l : label) ++size[l];
+  const std::size_t big = static_cast<std::size_t>(std::max_element(size.begin(), size.end()) - size.begin());
+  Vec3 vsum;
+  double k = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (label[i] != big) continue;
+    vsum += p.v[i];
+    k += 0.5 * norm2(p.v[i]) + 0.5 * sys.params().I1 * norm2(p.omega[i]);
+  }
+  const double m = static_cast<double>(size[big]);
+  return (k - 0.5 * norm2(vsum) / m) / m;
 }
 
 }  // namespace
@@ -78,7 +94,6 @@ RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOpt
   params.damping = opt.damping;
   System sys = make_system(std::move(agg), params, opt.dt);
   const auto steps_per_sample = std::max<int64_t>(1, std::llround(opt.sample_every / opt.dt));
-  const double n = static_cast<double>(sys.particles().size());
   std::size_t last_count = sys.contacts().size();
   double last_change = 0, t = 0, ke = 0;
   while (true) {
@@ -86,7 +101,7 @@ RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOpt
     t = sys.time();
     const std::size_t count = sys.contacts().size();
     if (count != last_count) { last_count = count; last_change = t; }
-    ke = kinetic_energy(sys) / n;
+    ke = internal_kinetic_energy_per_monomer(sys);
     if (progress) progress({t, count, ke, t - last_change});
     // A19: constant contact count for stable_time and nearly at rest, after min_time; or the cap.
     if (t >= opt.min_time && t - last_change >= opt.stable_time && ke < opt.ke_per_monomer) { rep.converged = true; break; }

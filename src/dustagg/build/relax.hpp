@@ -13,7 +13,8 @@ struct RelaxOptions {
   double dt = 0.1;              // t_c
   double sample_every = 100;    // t_c between contact-count samples
   double stable_time = 1e4;     // t_c the contact count must stay constant
-  // F_c delta_c: kinetic energy per monomer below which it counts as at rest. A19 suggests 1e-6,
+  // F_c delta_c: kinetic energy per monomer of the largest component, in its centre-of-mass
+  // frame, below which it counts as at rest. A19 suggests 1e-6,
   // but the pairwise normal damping (A3) leaves tangential (rolling) vibrations of ~1e-3 that
   // decay with an e-folding time of ~3e4 t_c, so 1e-6 is only met at the 2e5 t_c cap; 1e-3 is
   // far below every structural energy (E_break = 1.54, E_roll = 11.9). See docs/preparation.md.
@@ -29,7 +30,7 @@ struct RelaxReport {
   bool converged = false;    // false when the cap stopped it
   std::size_t monomers_before = 0, monomers_after = 0;  // after = largest component kept
   std::size_t contacts_before = 0, contacts_after = 0;
-  double ke_per_monomer = 0;  // at the stop, before removing the rigid motion
+  double ke_per_monomer = 0;  // at the stop (largest component, its COM frame)
 };
 
 struct RelaxProgress { double time; std::size_t contacts; double ke_per_monomer; double stable_for; };
