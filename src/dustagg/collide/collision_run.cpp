@@ -371,6 +371,10 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   st.snapshots.push_back({sys.time() * mc.t_c_s, "snapshots/final.vtp"});
   std::sort(st.snapshots.begin(), st.snapshots.end(), [](const PvdEntry& a, const PvdEntry& b) { return a.time_s < b.time_s; });
   write_pvd((fs::path(dir) / "collision.pvd").string(), st.snapshots);
+  // The same index beside the snapshots, for viewers opened in that folder.
+  std::vector<PvdEntry> local = st.snapshots;
+  for (PvdEntry& e : local) e.file = fs::path(e.file).filename().string();
+  write_pvd((fs::path(dir) / "snapshots" / "collision.pvd").string(), local);
   write_timeseries((fs::path(dir) / "timeseries.csv").string(), st, mc);
   if (have_phases) {
     std::ostringstream o;
