@@ -59,7 +59,10 @@ void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
 
   Grid g;
   if (box.periodic) {
-    const int nc = static_cast<int>(std::floor(box.L / range));
+    // Cells never smaller than the range; and no more than ~8N of them, so that a large, nearly
+    // empty box (a fluffy BCCA before compression) does not cost a grid far bigger than the data.
+    const int cap = std::max(3, static_cast<int>(std::cbrt(8.0 * static_cast<double>(n) + 64)));
+    const int nc = std::min(static_cast<int>(std::floor(box.L / range)), cap);
     if (nc < 3 || n < 64) { build_brute_force(x, box); return; }
     for (int k = 0; k < 3; ++k) { g.n[k] = nc; g.lo[k] = 0; g.h[k] = box.L / nc; }
   } else {
