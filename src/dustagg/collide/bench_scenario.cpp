@@ -5,6 +5,7 @@
 #include "dustagg/build/cpe.hpp"
 #include "dustagg/build/random.hpp"
 #include "dustagg/collide/two_body.hpp"
+#include "dustagg/engine/spatial_sort.hpp"
 
 namespace dustagg {
 
@@ -21,7 +22,9 @@ Aggregate make_bench_collision(const BenchScenario& sc, const MaterialConstants&
   TwoBodyOptions tb;
   tb.v_rel = sc.v_rel_m_s / mc.v_unit_m_s;
   tb.gap = sc.gap_r1 * mc.r1;
-  return place_two_bodies(std::move(a), std::move(b), tb, mc.r1);
+  Aggregate both = place_two_bodies(std::move(a), std::move(b), tb, mc.r1);
+  if (sc.spatial_sort) sort_spatially(both.particles, both.contacts, 2 * mc.r1);
+  return both;
 }
 
 }  // namespace dustagg

@@ -1,6 +1,7 @@
 #pragma once
 // The fixed benchmark collision of `dustagg bench`: two CPE spheres at a filling factor of ~0.4,
 // the second randomly rotated, approaching head-on. Fixed seeds, so every run measures the same.
+// monomers_per_body is per body: the collision has about twice as many.
 #include "dustagg/build/aggregate.hpp"
 #include "dustagg/physics/material.hpp"
 
@@ -11,6 +12,9 @@ struct BenchScenario {
   double phi = 0.4;
   double v_rel_m_s = 10.0;
   double gap_r1 = 0.5;
+  // Morton-sort the monomers (and the contacts) of the result, as a production run should before
+  // it makes its System (engine/spatial_sort.hpp). Off: the builders' order.
+  bool spatial_sort = true;
 };
 
 Aggregate make_bench_collision(const BenchScenario& sc, const MaterialConstants& mc);

@@ -15,7 +15,8 @@ struct ContactTable {
   std::vector<ContactState> state;           // pointers, previous normal, twist angle
   std::vector<ImageShift> shift;             // r_ij = x_i - x_j - L s_ij
   std::vector<ChannelEnergy> dissipated;     // cumulative dissipation booked in this contact
-  std::vector<ContactLoad> load;             // force/torques of the latest evaluation
+  std::vector<ContactLoad> load;             // force/torques: filled on request by
+                                             // System::update_contact_loads(), not by each step
 
   std::size_t size() const { return pair.size(); }
   void add(int32_t i, int32_t j, const ContactState& s, const ImageShift& sh = {0, 0, 0}) {

@@ -2,8 +2,11 @@
 
 #include "dustagg/engine/deterministic_sum.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace dustagg {
 
@@ -44,7 +47,7 @@ void NeighborList::build_brute_force(const std::vector<Vec3>& x, const Box& box)
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 1; j < n; ++j)
       if (norm2(box.minimum_image(x[i], x[j])) < rc2) index_.push_back(static_cast<int32_t>(j));
-    start_[i + 1] = index_.size();
+    start_[i + 1] = static_cast<uint32_t>(index_.size());
   }
 }
 
@@ -86,56 +89,81 @@ void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
   }
 
   const std::size_t ncells = static_cast<std::size_t>(g.n[0]) * g.n[1] * g.n[2];
-  std::vector<uint32_t> cell(n);
-  std::vector<std::size_t> cell_start(ncells + 1, 0);
+  // Counting sort of the particles by cell; positions copied in cell order for the inner loop.
+  cell_.resize(n);
+  cell_start_.assign(ncells + 1, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t c = (static_cast<std::size_t>(g.cell_of(x[i], 2)) * g.n[1] + g.cell_of(x[i], 1)) * g.n[0] +
                           g.cell_of(x[i], 0);
-    cell[i] = static_cast<uint32_t>(c);
-    ++cell_start[c + 1];
+    cell_[i] = static_cast<uint32_t>(c);
+    ++cell_start_[c + 1];
   }
-  for (std::size_t c = 0; c < ncells; ++c) cell_start[c + 1] += cell_start[c];
-  std::vector<int32_t> members(n);
+  for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
+  members_.resize(n);
+  sorted_x_.resize(n);
   {
-    std::vector<std::size_t> fill(cell_start.begin(), cell_start.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) members[fill[cell[i]]++] = static_cast<int32_t>(i);
+    std::vector<uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) {
+      const uint32_t m = fill[cell_[i]]++;
+      members_[m] = static_cast<int32_t>(i);
+      sorted_x_[m] = x[i];
+    }
   }
 
-  // Two passes (count, then fill) so that the list is built in parallel without locks.
-  count_.assign(n, 0);
+  // One pass: each part appends the rows of its particles (ascending i) to its own buffer; the
+  // buffers are then concatenated in part order.
+  const int nparts = n > kParallelMin ? std::max(1, omp_get_max_threads()) : 1;
+  if (parts_.size() < static_cast<std::size_t>(nparts)) parts_.resize(static_cast<std::size_t>(nparts));
   start_.assign(n + 1, 0);
-  auto visit = [&](std::size_t i, auto&& emit) {
-    const int c0 = cell[i] % g.n[0], c1 = (cell[i] / g.n[0]) % g.n[1], c2 = cell[i] / (g.n[0] * g.n[1]);
-    for (int d2 = -1; d2 <= 1; ++d2)
-      for (int d1 = -1; d1 <= 1; ++d1)
-        for (int d0 = -1; d0 <= 1; ++d0) {
-          int a = c0 + d0, b = c1 + d1, c = c2 + d2;
-          if (box.periodic) {
-            a = (a + g.n[0]) % g.n[0]; b = (b + g.n[1]) % g.n[1]; c = (c + g.n[2]) % g.n[2];
-          } else if (a < 0 || b < 0 || c < 0 || a >= g.n[0] || b >= g.n[1] || c >= g.n[2]) {
-            continue;
+  auto build_rows = [&](int k) {
+    std::vector<int32_t>& out = parts_[static_cast<std::size_t>(k)];
+    out.clear();
+    const std::size_t lo = n * static_cast<std::size_t>(k) / nparts, hi = n * static_cast<std::size_t>(k + 1) / nparts;
+    for (std::size_t i = lo; i < hi; ++i) {
+      const std::size_t row0 = out.size();
+      const Vec3 xi = x[i];
+      const uint32_t ci = cell_[i];
+      const int c0 = static_cast<int>(ci % g.n[0]), c1 = static_cast<int>((ci / g.n[0]) % g.n[1]),
+                c2 = static_cast<int>(ci / (static_cast<uint32_t>(g.n[0]) * g.n[1]));
+      for (int d2 = -1; d2 <= 1; ++d2)
+        for (int d1 = -1; d1 <= 1; ++d1)
+          for (int d0 = -1; d0 <= 1; ++d0) {
+            int a = c0 + d0, b = c1 + d1, c = c2 + d2;
+            if (box.periodic) {
+              a = (a + g.n[0]) % g.n[0]; b = (b + g.n[1]) % g.n[1]; c = (c + g.n[2]) % g.n[2];
+            } else if (a < 0 || b < 0 || c < 0 || a >= g.n[0] || b >= g.n[1] || c >= g.n[2]) {
+              continue;
+            }
+            const std::size_t cc = (static_cast<std::size_t>(c) * g.n[1] + b) * g.n[0] + a;
+            for (uint32_t m = cell_start_[cc], e = cell_start_[cc + 1]; m < e; ++m) {
+              const int32_t j = members_[m];
+              if (static_cast<std::size_t>(j) <= i) continue;
+              const Vec3 r = box.periodic ? box.minimum_image(xi, sorted_x_[m]) : xi - sorted_x_[m];
+              if (norm2(r) < rc2) out.push_back(j);
+            }
           }
-          const std::size_t cc = (static_cast<std::size_t>(c) * g.n[1] + b) * g.n[0] + a;
-          for (std::size_t m = cell_start[cc]; m < cell_start[cc + 1]; ++m) {
-            const int32_t j = members[m];
-            if (static_cast<std::size_t>(j) <= i) continue;
-            if (norm2(box.minimum_image(x[i], x[j])) < rc2) emit(j);
-          }
-        }
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(row0), out.end());
+      start_[i + 1] = static_cast<uint32_t>(out.size() - row0);
+    }
   };
-#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t cnt = 0;
-    visit(i, [&](int32_t) { ++cnt; });
-    count_[i] = cnt;
+  if (nparts <= 1) {
+    build_rows(0);
+  } else {
+#pragma omp parallel for schedule(static, 1) num_threads(nparts)
+    for (int k = 0; k < nparts; ++k) build_rows(k);
   }
-  for (std::size_t i = 0; i < n; ++i) start_[i + 1] = start_[i] + count_[i];
-  index_.resize(start_[n]);
-#pragma omp parallel for schedule(dynamic, 256) if (n > kParallelMin)
+  std::size_t total = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    std::size_t k = start_[i];
-    visit(i, [&](int32_t j) { index_[k++] = j; });
-    std::sort(index_.begin() + static_cast<std::ptrdiff_t>(start_[i]), index_.begin() + static_cast<std::ptrdiff_t>(k));
+    total += start_[i + 1];
+    if (total > 0xFFFFFFFFull) throw std::length_error("neighbour list with more than 2^32 pairs");
+    start_[i + 1] = static_cast<uint32_t>(total);
+  }
+  index_.resize(total);
+  std::size_t at = 0;
+  for (int k = 0; k < nparts; ++k) {
+    const std::vector<int32_t>& part = parts_[static_cast<std::size_t>(k)];
+    std::copy(part.begin(), part.end(), index_.begin() + static_cast<std::ptrdiff_t>(at));
+    at += part.size();
   }
 }
 

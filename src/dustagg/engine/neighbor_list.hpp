@@ -41,9 +41,13 @@ class NeighborList {
   long builds_ = 0;
   std::vector<Vec3> x_ref_;
   double L_ref_ = 0;
-  std::vector<std::size_t> start_;
+  std::vector<uint32_t> start_;
   std::vector<int32_t> index_;
-  std::vector<std::size_t> count_;
+  // Build scratch, kept between builds (no allocation per build once sized).
+  std::vector<uint32_t> cell_, cell_start_;
+  std::vector<int32_t> members_;
+  std::vector<Vec3> sorted_x_;
+  std::vector<std::vector<int32_t>> parts_;
 };
 
 }  // namespace dustagg

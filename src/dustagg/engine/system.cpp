@@ -1,3 +1,10 @@
+// GCC's basic-block (SLP) vectoriser packs the Vec3 arithmetic of the contact loop into shuffles
+// that cost more than they save (about 10% of the step on x86-64); the loop vectoriser stays on.
+// -fno-math-errno (std::sqrt without the errno branch) and -fno-trapping-math (selects may be
+// evaluated on all lanes) let the loops over contact lanes vectorise; neither changes a result.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("no-tree-slp-vectorize", "no-math-errno", "no-trapping-math")
+#endif
 #include "dustagg/engine/system.hpp"
 
 #include <omp.h>
@@ -18,26 +25,31 @@ constexpr double kTouchTolerance = 1e-10;
 // Adjacency rows: at least this wide, and this much slack above the largest coordination when
 // (re)built, so that rows overflow (and force a rebuild) only rarely.
 constexpr std::size_t kMinAdjacencyWidth = 8;
-constexpr std::size_t kAdjacencySlack = 4;
+constexpr std::size_t kAdjacencySlack = 2;
 
-// [lo, hi) of thread t of nth over n items: contiguous, in thread order, so that whatever each
-// thread collects, concatenated in thread order, is in ascending item order for any team size.
-inline std::size_t part(std::size_t n, int t, int nth) {
-  return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nth);
+// [lo, hi) of part t of nparts over n items: contiguous, in part order, so that whatever each
+// part collects, concatenated in part order, is in ascending item order for any number of parts.
+inline std::size_t part(std::size_t n, int t, int nparts) {
+  return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nparts);
 }
 
-// Runs body(t, nth) on a team of nth threads (nth = 1: inline, no parallel region).
+// Runs body(k) for the parts k = 0 .. nparts-1 on a team of up to nparts threads (one part per
+// thread when the team is complete; nparts = 1: inline, no parallel region).
 template <class F>
-void on_team(int nth, F&& body) {
-  if (nth <= 1) { body(0, 1); return; }
-#pragma omp parallel num_threads(nth)
-  body(omp_get_thread_num(), omp_get_num_threads());
+void on_parts(int nparts, F&& body) {
+  if (nparts <= 1) { body(0); return; }
+#pragma omp parallel num_threads(nparts)
+  {
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+    for (int k = t; k < nparts; k += nt) body(k);
+  }
 }
 }  // namespace
 
 System::System(const ContactParams& params, double dt, const Box& box) : params_(params), dt_(dt), box_(box) {
-  // The list only has to find pairs closer than 2 r1; the skin trades rebuilds against list size.
-  neighbors_.configure(2 * params_.r1, 0.1 * params_.r1);
+  // The list only has to find pairs closer than 2 r1; the skin trades rebuilds against list size
+  // (0.3 r1: a build every ~100 steps at 10 m/s; results do not depend on it).
+  neighbors_.configure(2 * params_.r1, 0.3 * params_.r1);
 }
 
 void System::set_box(double L, double Ldot) {
@@ -51,56 +63,97 @@ int System::team_size() const {
   return particles_.size() > kParallelMin ? std::max(1, omp_get_max_threads()) : 1;
 }
 
-void System::prepare_scratch(int nth) {
-  if (scratch_.size() < static_cast<std::size_t>(nth)) scratch_.resize(static_cast<std::size_t>(nth));
-  for (ThreadScratch& s : scratch_) { s.broken.clear(); s.found.clear(); s.max_disp2 = 0; }
+// Per-part scratch and this step's partition of the contacts among the parts.
+void System::prepare_scratch(int nparts) {
+  if (scratch_.size() < static_cast<std::size_t>(nparts)) scratch_.resize(static_cast<std::size_t>(nparts));
+  for (ThreadScratch& s : scratch_) {
+    s.broken.clear(); s.found.clear(); s.border.clear(); s.border_loads.clear();
+    s.max_disp2 = 0;
+  }
+  const std::size_t nc = contacts_.size();
+  contact_bounds_.resize(static_cast<std::size_t>(nparts) + 1);
+  for (int k = 0; k <= nparts; ++k) contact_bounds_[static_cast<std::size_t>(k)] = part(nc, k, nparts);
+  const std::size_t n = particles_.size();
+  if (border_.size() != n) border_.assign(n, 0);
+  if (torque_new_.size() != n) torque_new_.assign(n, Vec3{});
 }
 
-// Velocity-Verlet predictor (PHYSICS.md 3.1 step 1), the periodic wrap, and the largest
-// displacement since the last neighbour-list build, in one pass over the particles.
-void System::predict(int nth) {
+// Flags the particles [lo, hi) whose contacts fall into two parts' contact ranges: their loads are
+// summed after the parallel loop (sum_border_loads), all others' as the loop goes. Either way each
+// particle's loads are added in ascending contact order, so the sums do not depend on the split.
+void System::mark_border(std::size_t lo, std::size_t hi, int nparts, ThreadScratch& scratch) {
+  uint8_t* border = border_.data();
+  if (nparts <= 1) {
+    std::fill(border + lo, border + hi, uint8_t{0});
+    return;
+  }
+  const std::size_t* bounds = contact_bounds_.data();
+  auto part_of = [&](std::size_t c) {
+    int k = 0;
+    while (c >= bounds[k + 1]) ++k;
+    return k;
+  };
+  for (std::size_t i = lo; i < hi; ++i) {
+    const std::size_t cnt = adj_count_[i];
+    uint8_t b = 0;
+    if (cnt > 1) {
+      const uint32_t* row = adj_.data() + i * adj_width_;
+      b = part_of(row[0] >> 1) != part_of(row[cnt - 1] >> 1);
+    }
+    border[i] = b;
+    if (b) scratch.border.push_back(static_cast<uint32_t>(i));
+  }
+}
+
+// Velocity-Verlet predictor (PHYSICS.md 3.1 step 1), the periodic wrap, the largest displacement
+// since the last neighbour-list build, and the border flags, in one pass over the particles.
+void System::predict(int nparts) {
   ScopedTimer t(timers_.integration);
   const std::size_t n = particles_.size();
   const double dt = dt_, inv_I = 1.0 / params_.I1;
-  const double hdt = 0.5 * dt, rot_m = 0.5 * dt * dt * inv_I, spin_m = dt * inv_I;
+  const double hdt = 0.5 * dt, rot_m = 0.5 * dt * dt * inv_I;
   Vec3* x = particles_.x.data();
   Vec3* v = particles_.v.data();
   const Vec3* w = particles_.omega.data();
-  const Vec3* f = particles_.force.data();
+  Vec3* f = particles_.force.data();
   const Vec3* m = particles_.torque.data();
+  Vec3* m_new = torque_new_.data();
+  Mat3* rot = rotation_.data();
   const std::vector<Vec3>& xref = neighbors_.reference_positions();
   const bool track = neighbors_.valid() && xref.size() == n;
   const Box box = box_;
-  on_team(nth, [&](int tid, int nt) {
-    const std::size_t lo = part(n, tid, nt), hi = part(n, tid + 1, nt);
+  on_parts(nparts, [&](int k) {
+    const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
     double max2 = 0;
     for (std::size_t i = lo; i < hi; ++i) {
       Vec3 vh = v[i] + hdt * f[i];
       Vec3 xi = x[i] + dt * vh;
-      rotation_[i] = rotation_matrix_step(dt * w[i] + rot_m * m[i]);
-      omega_pred_[i] = w[i] + spin_m * m[i];
+      rot[i] = rotation_matrix_step(dt * w[i] + rot_m * m[i]);
       if (box.periodic) {
-        for (int k = 0; k < 3; ++k) {
-          const double s = std::floor(xi[k] / box.L);
+        for (int a = 0; a < 3; ++a) {
+          const double s = std::floor(xi[a] / box.L);
           if (s != 0.0) {
-            xi[k] -= s * box.L;
-            v[i][k] -= s * box.Ldot;
-            vh[k] -= s * box.Ldot;
+            xi[a] -= s * box.L;
+            vh[a] -= s * box.Ldot;
           }
         }
       }
       x[i] = xi;
-      v_half_[i] = vh;
+      v[i] = vh;  // v^{n+1/2} until the correction
+      f[i] = Vec3{};
+      m_new[i] = Vec3{};
       if (track) max2 = std::max(max2, norm2(box.minimum_image(xi, xref[i])));
     }
-    scratch_[static_cast<std::size_t>(tid)].max_disp2 = max2;
+    ThreadScratch& scratch = scratch_[static_cast<std::size_t>(k)];
+    scratch.max_disp2 = max2;
+    mark_border(lo, hi, nparts, scratch);
   });
 }
 
-void System::update_neighbors(int nth) {
+void System::update_neighbors(int nparts) {
   ScopedTimer t(timers_.neighbor);
   double max2 = 0;
-  for (int k = 0; k < nth; ++k) max2 = std::max(max2, scratch_[static_cast<std::size_t>(k)].max_disp2);
+  for (int k = 0; k < nparts; ++k) max2 = std::max(max2, scratch_[static_cast<std::size_t>(k)].max_disp2);
   if (!neighbors_.needs_rebuild_after(max2, particles_.size(), box_)) return;
   neighbors_.build(particles_.x, box_);
   mark_bonded();
@@ -119,78 +172,173 @@ void System::mark_bonded() {
   for (const auto& p : contacts_.pair) set_bonded(p[0], p[1], 1);
 }
 
-// Rotates the pointers, breaks over-stretched contacts and evaluates the rest, for contacts
-// [lo, hi). Broken contacts are listed (ascending) in the scratch; their loads are zeroed.
-// Blocks of kBlock contacts go through three short loops (pointers and separations; distances
-// and JKR forces; the rest of the law) instead of one long body: the out-of-order core then
-// overlaps the long root/division/table chains of neighbouring contacts.
+namespace {
+// One block of contacts in structure-of-arrays form (engine-internal scratch, on the stack).
+constexpr std::size_t kBlock = 32;
+struct Lanes3 {
+  double x[kBlock], y[kBlock], z[kBlock];
+  Vec3 get(std::size_t b) const { return {x[b], y[b], z[b]}; }
+  void set(std::size_t b, const Vec3& v) { x[b] = v.x; y[b] = v.y; z[b] = v.z; }
+};
+struct alignas(64) ContactBlock {
+  Lanes3 n1, n2, r, dw_old, dw_pred, nc_prev, nc, f1, t1, t2;
+  double phi[kBlock], d[kBlock], inv_d[kBlock], t[kBlock], pos[kBlock], s[kBlock], fn[kBlock];
+  double coef[jkr::detail::InverseTable::kDegree + 1][kBlock];
+  // Nonzero: broken, beyond the elastic limits or beyond the JKR table: the scalar path. A double,
+  // not a bool: with SSE2 the compiler vectorises masks only at the width of the data.
+  double slow[kBlock];
+};
+}  // namespace
+
+// Rotates the pointers, breaks over-stretched contacts, evaluates the rest and adds their loads to
+// the particles (those not on the border), for contacts [lo, hi). Broken contacts are listed
+// (ascending) in the scratch and contribute nothing.
+//
+// Blocks of kBlock contacts: (A) gather the particles' data, rotate and renormalise the pointers,
+// into lanes (structure of arrays); (B) distances, normals and the JKR force; (C) the elastic law
+// (contact_law.hpp elastic_loads); (D) scatter the loads, and take the scalar kernel for the few
+// contacts that break, slip or twist beyond the limit. B and C are plain loops over the lanes that
+// the compiler vectorises; every lane's result is that of the scalar code, bit for bit.
 template <bool kPeriodic, bool kDamping>
 void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, ThreadScratch& scratch) {
-  constexpr std::size_t kBlock = 64;
+  using jkr::detail::InverseTable;
+  const double kBelowTMax = std::nextafter(InverseTable::kTMax, 0.0);
   const ContactParams& p = params_;
   const double break_d = 2 * p.r1 - p.delta_break, two_r1 = 2 * p.r1;
+  const double spin_m = dt_ / params_.I1;
   const Vec3* x = particles_.x.data();
   const Vec3* w = particles_.omega.data();
-  const Vec3* wp = omega_pred_.data();
-  const Vec3* vh = v_half_.data();
+  const Vec3* m0 = particles_.torque.data();
+  const Vec3* vh = particles_.v.data();
   const Mat3* rot = rotation_.data();
+  const uint8_t* border = border_.data();
+  Vec3* f_new = particles_.force.data();
+  Vec3* m_new = torque_new_.data();
   const Box& box = box_;
   const auto* pair = contacts_.pair.data();
   ContactState* state = contacts_.state.data();
   ImageShift* shift = contacts_.shift.data();
   ChannelEnergy* dis = contacts_.dissipated.data();
-  ContactLoad* load = contacts_.load.data();
-  Vec3 r12[kBlock];
-  double dist[kBlock], fn[kBlock];
+  ContactBlock blk;
   for (std::size_t base = lo; base < hi; base += kBlock) {
     const std::size_t nb = std::min(kBlock, hi - base);
+    // Prefetch the particle data of the next block (gathers by index miss the cache otherwise).
+    for (std::size_t c = base + kBlock, e = std::min(base + 2 * kBlock, hi); c < e; ++c) {
+      const int32_t j = pair[c][1];
+      __builtin_prefetch(&rot[j]);
+      __builtin_prefetch(reinterpret_cast<const char*>(&rot[j]) + 64);
+      __builtin_prefetch(&x[j]);
+      __builtin_prefetch(&w[j]);
+      __builtin_prefetch(&m0[j]);
+      __builtin_prefetch(&f_new[j], 1);
+      __builtin_prefetch(&m_new[j], 1);
+    }
+    // (A) gather
     for (std::size_t b = 0; b < nb; ++b) {
       const std::size_t c = base + b;
       const auto [i, j] = pair[c];
-      ContactState& s = state[c];
-      s.n1 = renormalized(rot[i] * s.n1);
-      s.n2 = renormalized(rot[j] * s.n2);
+      ContactState& st = state[c];
+      st.n1 = renormalized(rot[i] * st.n1);
+      st.n2 = renormalized(rot[j] * st.n2);
+      blk.n1.set(b, st.n1);
+      blk.n2.set(b, st.n2);
+      blk.nc_prev.set(b, st.nc_prev);
+      blk.phi[b] = st.phi;
       if constexpr (kPeriodic) {
         ImageShift sh;
-        r12[b] = box.minimum_image(x[i], x[j], sh);
+        blk.r.set(b, box.minimum_image(x[i], x[j], sh));
         shift[c] = sh;
       } else {
-        r12[b] = x[i] - x[j];
+        blk.r.set(b, x[i] - x[j]);
         ImageShift& sh = shift[c];
         if ((sh[0] | sh[1] | sh[2]) != 0) [[unlikely]] sh = {0, 0, 0};
       }
+      blk.dw_old.set(b, w[i] - w[j]);
+      blk.dw_pred.set(b, (w[i] + spin_m * m0[i]) - (w[j] + spin_m * m0[j]));
+    }
+    // (B) distance, normal (r12 / d by division, not by 1/d: exact for axis-aligned pairs, so that
+    // a head-on collision keeps its tangential books exactly zero), position in the JKR table.
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double d = std::sqrt(blk.r.x[b] * blk.r.x[b] + blk.r.y[b] * blk.r.y[b] + blk.r.z[b] * blk.r.z[b]);
+      blk.d[b] = d;
+      blk.inv_d[b] = 1.0 / d;
+      blk.nc.x[b] = blk.r.x[b] / d;
+      blk.nc.y[b] = blk.r.y[b] / d;
+      blk.nc.z[b] = blk.r.z[b] / d;
+      const double t = std::sqrt(jkr::detail::overlap_excess(two_r1 - d));
+      blk.t[b] = t;
+      blk.pos[b] = std::min(t, kBelowTMax) * InverseTable::kInvWidth;  // = t * kInvWidth in the table
+      blk.slow[b] = static_cast<double>(d > break_d) + static_cast<double>(!(t < InverseTable::kTMax));
     }
     for (std::size_t b = 0; b < nb; ++b) {
-      const double d = norm(r12[b]);
-      dist[b] = d;
-      fn[b] = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(two_r1 - d));
+      int k = static_cast<int>(blk.pos[b]);
+      k = (k >= 0 && k < InverseTable::kIntervals) ? k : 0;  // NaN lanes (slow anyway)
+      blk.s[b] = 2 * (blk.pos[b] - k) - 1;
+      const double* c = jkr::detail::kInverse.c[k];
+      for (int m = 0; m <= InverseTable::kDegree; ++m) blk.coef[m][b] = c[m];
     }
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double sq = jkr::detail::sqrt_alpha_from_piece(blk.t[b], blk.s[b], blk.coef[0][b], blk.coef[1][b], blk.coef[2][b],
+                                                          blk.coef[3][b], blk.coef[4][b], blk.coef[5][b], blk.coef[6][b],
+                                                          blk.coef[7][b]);
+      blk.fn[b] = jkr::force_of_sqrt_alpha(sq);
+    }
+    // (C) the elastic law
+    for (std::size_t b = 0; b < nb; ++b) {
+      const Vec3 n1 = blk.n1.get(b), n2 = blk.n2.get(b), nc = blk.nc.get(b);
+      const Vec3 wv = sliding::w_vector(n1, n2, p.r1);
+      const Vec3 zeta = sliding::displacement(wv, nc);
+      const Vec3 xi = rolling::displacement(n1, n2, p.R);
+      const double phi = twisting::advance(blk.phi[b], dt_twist, blk.dw_old.get(b), blk.nc_prev.get(b), blk.dw_pred.get(b), nc);
+      blk.slow[b] += beyond_elastic(p, zeta, xi, phi) ? 1.0 : 0.0;
+      const ContactLoad l = elastic_loads(p, nc, blk.inv_d[b], blk.fn[b], n1, n2, wv, zeta, phi);
+      blk.phi[b] = phi;
+      blk.f1.set(b, l.force1);
+      blk.t1.set(b, l.torque1);
+      blk.t2.set(b, l.torque2);
+    }
+    // (D) scatter; scalar kernel where needed
     for (std::size_t b = 0; b < nb; ++b) {
       const std::size_t c = base + b;
       const auto [i, j] = pair[c];
-      ContactState& s = state[c];
-      // n_c = r12 / d by division, not by 1/d: exact for axis-aligned pairs, so that a head-on
-      // collision keeps its tangential books exactly zero.
-      const double d = dist[b];
-      const ContactGeometry g{r12[b] / d, d, two_r1 - d};
-      if (d > break_d) [[unlikely]] {
-        // Energies stored at the moment of breaking go to their own channels (PHYSICS.md 2.9, A10).
-        dis[c] += contact_energy(p, s, g);
-        load[c] = ContactLoad{};
-        scratch.broken.push_back(static_cast<uint32_t>(c));
-        continue;
-      }
-      ContactKinematics k;
-      k.dw_old = w[i] - w[j];
-      k.dw_pred = wp[i] - wp[j];
-      if constexpr (kDamping) {
-        k.v_rel_half = vh[i] - vh[j];
-        if constexpr (kPeriodic) {
-          const ImageShift& sh = shift[c];
-          k.v_rel_half -= box.Ldot * Vec3(sh[0], sh[1], sh[2]);
+      ContactState& st = state[c];
+      const double d = blk.d[b];
+      ContactLoad l;
+      if (blk.slow[b] != 0) [[unlikely]] {
+        const ContactGeometry g{blk.nc.get(b), d, two_r1 - d};
+        if (d > break_d) {
+          // Energies stored at the moment of breaking go to their own channels (PHYSICS.md 2.9, A10).
+          dis[c] += contact_energy(p, st, g);
+          scratch.broken.push_back(static_cast<uint32_t>(c));
+          continue;
+        }
+        ContactKinematics k;
+        k.dw_old = blk.dw_old.get(b);
+        k.dw_pred = blk.dw_pred.get(b);
+        if constexpr (kDamping) {
+          k.v_rel_half = vh[i] - vh[j];
+          if constexpr (kPeriodic) k.v_rel_half -= box.Ldot * Vec3(shift[c][0], shift[c][1], shift[c][2]);
+        }
+        const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
+        l = evaluate_contact_kernel<kDamping>(p, g, blk.inv_d[b], fn, k, dt_twist, st, dis[c]);
+      } else {
+        st.phi = blk.phi[b];
+        st.nc_prev = blk.nc.get(b);
+        l = {blk.f1.get(b), blk.t1.get(b), blk.t2.get(b)};
+        if constexpr (kDamping) {
+          if (p.damping > 0) {
+            Vec3 vrel = vh[i] - vh[j];
+            if constexpr (kPeriodic) vrel -= box.Ldot * Vec3(shift[c][0], shift[c][1], shift[c][2]);
+            const damping::Result dr = damping::normal(p.damping, vrel, st.nc_prev);
+            l.force1 += dr.force1;
+            dis[c].damp += dr.power * dt_twist;
+          }
         }
       }
-      load[c] = evaluate_contact_kernel<kDamping>(p, g, 1.0 / d, fn[b], k, dt_twist, s, dis[c]);
+      const uint8_t bi = border[i], bj = border[j];
+      if (!bi) { f_new[i] += l.force1; m_new[i] += l.torque1; }
+      if (!bj) { f_new[j] -= l.force1; m_new[j] += l.torque2; }
+      if (bi | bj) [[unlikely]] scratch.border_loads.push_back({static_cast<uint32_t>(c), l});
     }
   }
 }
@@ -214,27 +362,65 @@ void System::scan_range(std::size_t lo, std::size_t hi, ThreadScratch& scratch) 
   }
 }
 
+// Sums the loads of the border particles in ascending contact order (serial; there are few).
+void System::sum_border_loads(int nparts) {
+  if (nparts <= 1) return;
+  std::vector<BorderLoad>& all = scratch_[0].border_loads;
+  for (int k = 1; k < nparts; ++k) {
+    const auto& more = scratch_[static_cast<std::size_t>(k)].border_loads;
+    all.insert(all.end(), more.begin(), more.end());
+  }
+  auto find = [&](uint32_t c) -> const ContactLoad* {
+    auto it = std::lower_bound(all.begin(), all.end(), c, [](const BorderLoad& b, uint32_t v) { return b.contact < v; });
+    return it != all.end() && it->contact == c ? &it->load : nullptr;
+  };
+  for (int k = 0; k < nparts; ++k)
+    for (const uint32_t i : scratch_[static_cast<std::size_t>(k)].border) {
+      Vec3 f, m;
+      const uint32_t* row = adj_.data() + static_cast<std::size_t>(i) * adj_width_;
+      for (std::size_t e = 0, cnt = adj_count_[i]; e < cnt; ++e) {
+        const ContactLoad* l = find(row[e] >> 1);
+        if (!l) continue;  // broken this step
+        if (row[e] & 1u) { f -= l->force1; m += l->torque2; }
+        else { f += l->force1; m += l->torque1; }
+      }
+      particles_.force[i] = f;
+      torque_new_[i] = m;
+    }
+}
+
+void System::add_load(std::size_t i, std::size_t j, const ContactLoad& l) {
+  particles_.force[i] += l.force1;
+  torque_new_[i] += l.torque1;
+  particles_.force[j] -= l.force1;
+  torque_new_[j] += l.torque2;
+}
+
 ContactLoad System::evaluate_new(const Candidate& cand, double dt_twist, ContactState& s, ChannelEnergy& dis) const {
   const ContactGeometry g = contact_geometry(cand.r12, params_.r1);
   s = new_contact_state(g.nc);
+  const Vec3* w = particles_.omega.data();
+  const Vec3* m0 = particles_.torque.data();
+  const double spin_m = dt_ / params_.I1;
   ContactKinematics k;
   k.r12 = cand.r12;
-  k.dw_old = particles_.omega[cand.i] - particles_.omega[cand.j];
-  k.dw_pred = omega_pred_[cand.i] - omega_pred_[cand.j];
-  k.v_rel_half = v_half_[cand.i] - v_half_[cand.j];
+  k.dw_old = w[cand.i] - w[cand.j];
+  k.dw_pred = (w[cand.i] + spin_m * m0[cand.i]) - (w[cand.j] + spin_m * m0[cand.j]);
+  k.v_rel_half = particles_.v[cand.i] - particles_.v[cand.j];
   if (box_.periodic) k.v_rel_half -= box_.Ldot * Vec3(cand.s[0], cand.s[1], cand.s[2]);
   const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
   return evaluate_contact_kernel<true>(params_, g, 1.0 / g.d, fn, k, dt_twist, s, dis);
 }
 
-// Evaluates all contacts and finds new ones (one parallel region), then applies the events.
-void System::contact_phase(double dt_twist, int nth) {
+// Evaluates all contacts and finds new ones (one parallel region), then completes the sums and
+// applies the events.
+void System::contact_phase(double dt_twist, int nparts) {
   ScopedTimer t(timers_.contacts);
-  const std::size_t nc = contacts_.size(), n = particles_.size();
+  const std::size_t n = particles_.size();
   const bool periodic = box_.periodic, damping = params_.damping > 0;
-  on_team(nth, [&](int tid, int nt) {
-    ThreadScratch& scratch = scratch_[static_cast<std::size_t>(tid)];
-    const std::size_t lo = part(nc, tid, nt), hi = part(nc, tid + 1, nt);
+  on_parts(nparts, [&](int k) {
+    ThreadScratch& scratch = scratch_[static_cast<std::size_t>(k)];
+    const std::size_t lo = contact_bounds_[static_cast<std::size_t>(k)], hi = contact_bounds_[static_cast<std::size_t>(k) + 1];
     if (periodic) {
       if (damping) evaluate_range<true, true>(lo, hi, dt_twist, scratch);
       else evaluate_range<true, false>(lo, hi, dt_twist, scratch);
@@ -242,23 +428,24 @@ void System::contact_phase(double dt_twist, int nth) {
       if (damping) evaluate_range<false, true>(lo, hi, dt_twist, scratch);
       else evaluate_range<false, false>(lo, hi, dt_twist, scratch);
     }
-    scan_range(part(n, tid, nt), part(n, tid + 1, nt), scratch);
+    scan_range(part(n, k, nparts), part(n, k + 1, nparts), scratch);
   });
-  apply_events(dt_twist, nth);
+  sum_border_loads(nparts);
+  apply_events(dt_twist, nparts);
 }
 
 // Creation (canonical order) and removal of contacts found in the contact phase; serial, O(events).
-void System::apply_events(double dt_twist, int nth) {
+void System::apply_events(double dt_twist, int nparts) {
   bool any = false;
-  for (int k = 0; k < nth; ++k) {
+  for (int k = 0; k < nparts; ++k) {
     const ThreadScratch& s = scratch_[static_cast<std::size_t>(k)];
     any = any || !s.broken.empty() || !s.found.empty();
   }
   if (!any) return;
   ++counters_.event_steps;
-  // New contacts for touching pairs, in the canonical (i ascending, j ascending) order: threads
-  // scanned ascending contiguous ranges.
-  for (int k = 0; k < nth; ++k)
+  // New contacts for touching pairs, in the canonical (i ascending, j ascending) order: the parts
+  // scanned ascending contiguous ranges. Their loads come after all others (highest indices).
+  for (int k = 0; k < nparts; ++k)
     for (const Candidate& cand : scratch_[static_cast<std::size_t>(k)].found) {
       ContactState s;
       ChannelEnergy dis;
@@ -276,6 +463,7 @@ void System::apply_events(double dt_twist, int nth) {
       contacts_.add(cand.i, cand.j, s, cand.s);
       contacts_.load.back() = load;
       contacts_.dissipated.back() = dis;
+      add_load(static_cast<std::size_t>(cand.i), static_cast<std::size_t>(cand.j), load);
       bonded_[cand.entry] = 1;
       if (adj_count_[static_cast<std::size_t>(cand.i)] == adj_width_ || adj_count_[static_cast<std::size_t>(cand.j)] == adj_width_) {
         rebuild_adjacency();  // a row is full: rebuild wider (the new contact is already in the table)
@@ -286,10 +474,10 @@ void System::apply_events(double dt_twist, int nth) {
       ++counters_.contacts_made;
     }
   // Broken contacts: books in ascending order, then removal from the highest index down, each hole
-  // filled by the last contact (so every removal is O(1) and no live contact is ever moved twice
-  // into a slot that is removed later).
+  // filled by the last contact (every removal O(1); a contact moved into a hole is never removed
+  // later in the same pass, as all broken ones above it are gone already).
   std::vector<uint32_t>& all = scratch_[0].broken;
-  for (int k = 1; k < nth; ++k) {
+  for (int k = 1; k < nparts; ++k) {
     const auto& more = scratch_[static_cast<std::size_t>(k)].broken;
     all.insert(all.end(), more.begin(), more.end());
   }
@@ -352,13 +540,14 @@ void System::adjacency_renumber(int32_t particle, uint32_t from, uint32_t to) {
 void System::rebuild_adjacency() {
   const std::size_t n = particles_.size(), nc = contacts_.size();
   ++counters_.adjacency_rebuilds;
-  std::vector<uint32_t> count(n, 0);
-  for (const auto& p : contacts_.pair) { ++count[static_cast<std::size_t>(p[0])]; ++count[static_cast<std::size_t>(p[1])]; }
-  const uint32_t most = n ? *std::max_element(count.begin(), count.end()) : 0;
+  adj_count_.assign(n, 0);
+  for (const auto& p : contacts_.pair) { ++adj_count_[static_cast<std::size_t>(p[0])]; ++adj_count_[static_cast<std::size_t>(p[1])]; }
+  const std::size_t most = n ? *std::max_element(adj_count_.begin(), adj_count_.end()) : 0;
   adj_width_ = std::max<std::size_t>(kMinAdjacencyWidth, most + kAdjacencySlack);
   if (adj_width_ > 0xFFFF) throw std::length_error("a monomer with more than 65535 contacts");
-  adj_count_.assign(n, 0);
+  std::fill(adj_count_.begin(), adj_count_.end(), uint16_t{0});
   adj_.assign(n * adj_width_, 0);
+  adj_.shrink_to_fit();
   for (std::size_t c = 0; c < nc; ++c) {
     const auto i = static_cast<std::size_t>(contacts_.pair[c][0]), j = static_cast<std::size_t>(contacts_.pair[c][1]);
     adj_[i * adj_width_ + adj_count_[i]++] = static_cast<uint32_t>(c << 1);
@@ -389,37 +578,25 @@ void System::sort_contacts() {
   if (particles_.size() > 0) rebuild_adjacency();
 }
 
-// Sums the contact loads per particle in a fixed order (ascending contact index; thread-count
-// independent) and applies the velocity-Verlet correction.
-void System::gather_and_correct(bool correct_velocities, int nth) {
+// Velocity-Verlet corrector (PHYSICS.md 3.1 step 4) with the forces summed during the contact
+// phase: v^{n+1} = v^{n+1/2} + dt/2 F^{n+1}, w^{n+1} = w^n + dt/(2 I1) (M^n + M^{n+1}).
+void System::correct(bool correct_velocities, int nparts) {
   ScopedTimer t(timers_.integration);
-  const std::size_t n = particles_.size(), width = adj_width_;
-  const double half_dt = 0.5 * dt_, inv_I = 1.0 / params_.I1, spin_c = half_dt * inv_I;
-  const ContactLoad* load = contacts_.load.data();
-  const uint32_t* adj = adj_.data();
-  const uint16_t* count = adj_count_.data();
+  const std::size_t n = particles_.size();
+  const double half_dt = 0.5 * dt_, spin_c = half_dt * (1.0 / params_.I1);
   Vec3* v = particles_.v.data();
   Vec3* w = particles_.omega.data();
-  Vec3* force = particles_.force.data();
+  const Vec3* f = particles_.force.data();
   Vec3* torque = particles_.torque.data();
-  const Vec3* vh = v_half_.data();
-  on_team(nth, [&](int tid, int nt) {
-    const std::size_t lo = part(n, tid, nt), hi = part(n, tid + 1, nt);
+  const Vec3* m_new = torque_new_.data();
+  on_parts(nparts, [&](int k) {
+    const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
     for (std::size_t i = lo; i < hi; ++i) {
-      Vec3 f, m;
-      const uint32_t* row = adj + i * width;
-      for (std::size_t k = 0, e = count[i]; k < e; ++k) {
-        const uint32_t entry = row[k];
-        const ContactLoad& l = load[entry >> 1];
-        if (entry & 1u) { f -= l.force1; m += l.torque2; }
-        else { f += l.force1; m += l.torque1; }
-      }
       if (correct_velocities) {
-        v[i] = vh[i] + half_dt * f;
-        w[i] += spin_c * (torque[i] + m);
+        v[i] += half_dt * f[i];
+        w[i] += spin_c * (torque[i] + m_new[i]);
       }
-      force[i] = f;
-      torque[i] = m;
+      torque[i] = m_new[i];
     }
   });
 }
@@ -428,27 +605,32 @@ void System::initialize() {
   const std::size_t n = particles_.size();
   particle_books_.resize(n);
   rotation_.assign(n, Mat3{});
-  omega_pred_ = particles_.omega;
-  v_half_ = particles_.v;
-  const int nth = team_size();
-  prepare_scratch(nth);
-  neighbors_.invalidate();
+  torque_new_.assign(n, Vec3{});
+  border_.assign(n, 0);
+  const int nparts = team_size();
   {
     ScopedTimer t(timers_.neighbor);
+    neighbors_.invalidate();
     neighbors_.build(particles_.x, box_);
   }
   rebuild_adjacency();
   mark_bonded();
-  contact_phase(0.0, nth);
-  gather_and_correct(false, nth);
+  prepare_scratch(nparts);
+  on_parts(nparts, [&](int k) {
+    const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
+    std::fill(particles_.force.begin() + static_cast<std::ptrdiff_t>(lo), particles_.force.begin() + static_cast<std::ptrdiff_t>(hi), Vec3{});
+    mark_border(lo, hi, nparts, scratch_[static_cast<std::size_t>(k)]);
+  });
+  contact_phase(0.0, nparts);
+  correct(false, nparts);
 }
 
 void System::resume() {
   const std::size_t n = particles_.size();
   particle_books_.resize(n);
   rotation_.assign(n, Mat3{});
-  omega_pred_.assign(n, Vec3{});
-  v_half_.assign(n, Vec3{});
+  torque_new_.assign(n, Vec3{});
+  border_.assign(n, 0);
   neighbors_.invalidate();
   rebuild_adjacency();
 }
@@ -456,12 +638,12 @@ void System::resume() {
 void System::step() {
   const std::size_t n = particles_.size();
   if (rotation_.size() != n) throw std::logic_error("System::step before initialize");
-  const int nth = team_size();
-  prepare_scratch(nth);
-  predict(nth);
-  update_neighbors(nth);
-  contact_phase(dt_, nth);
-  gather_and_correct(true, nth);
+  const int nparts = team_size();
+  prepare_scratch(nparts);
+  predict(nparts);
+  update_neighbors(nparts);
+  contact_phase(dt_, nparts);
+  correct(true, nparts);
   ++step_;
   time_ += dt_;
 }
@@ -511,12 +693,36 @@ Vec3 System::total_angular_momentum() const {
   });
 }
 
+// The load of contact c at the current state, without changing it (a copy of the state goes
+// through the law with no time advance; relaxation damping with the current velocities).
+ContactLoad System::current_load(std::size_t c) const {
+  const auto [i, j] = contacts_.pair[c];
+  ImageShift sh;
+  const Vec3 r12 = box_.minimum_image(particles_.x[i], particles_.x[j], sh);
+  const ContactGeometry g = contact_geometry(r12, params_.r1);
+  ContactState s = contacts_.state[c];
+  ChannelEnergy dis;
+  ContactKinematics k;
+  k.r12 = r12;
+  k.v_rel_half = particles_.v[i] - particles_.v[j];
+  if (box_.periodic) k.v_rel_half -= box_.Ldot * Vec3(sh[0], sh[1], sh[2]);
+  const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
+  return evaluate_contact_kernel<true>(params_, g, 1.0 / g.d, fn, k, 0.0, s, dis);
+}
+
+void System::update_contact_loads() {
+  const std::size_t nc = contacts_.size();
+  contacts_.load.resize(nc);
+#pragma omp parallel for schedule(static) if (nc > kParallelMin)
+  for (std::size_t c = 0; c < nc; ++c) contacts_.load[c] = current_load(c);
+}
+
 double System::virial_pressure() const {
   if (!box_.periodic) return 0.0;
   const double kin = deterministic_sum<double>(particles_.size(), [&](std::size_t i) { return norm2(particles_.v[i]); });
   const double vir = deterministic_sum<double>(contacts_.size(), [&](std::size_t c) {
     const auto [i, j] = contacts_.pair[c];
-    return dot(box_.minimum_image(particles_.x[i], particles_.x[j]), contacts_.load[c].force1);
+    return dot(box_.minimum_image(particles_.x[i], particles_.x[j]), current_load(c).force1);
   });
   return (kin + vir) / (3 * box_.L * box_.L * box_.L);
 }

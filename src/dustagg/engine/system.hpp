@@ -67,6 +67,11 @@ class System {
   Vec3 total_angular_momentum() const;
   // Virial pressure (PHYSICS.md 6.4) for a periodic cell; code units F_c / delta_c^2.
   double virial_pressure() const;
+  // contacts().load is not written by step() (it would double the contact loop's memory traffic;
+  // the loads go straight into the particles' forces). This fills it with each contact's force and
+  // torques at the current state; current_load(c) gives one of them.
+  void update_contact_loads();
+  ContactLoad current_load(std::size_t c) const;
 
   // For checkpoints: restores the books and the clock exactly.
   void restore_clock(double time, int64_t step) { time_ = time; step_ = step; }
@@ -100,23 +105,31 @@ class System {
     Vec3 r12;
     ImageShift s;
   };
+  struct BorderLoad {
+    uint32_t contact;
+    ContactLoad load;
+  };
   // Per-thread scratch; aligned to keep threads off each other's cache lines.
   struct alignas(64) ThreadScratch {
-    std::vector<uint32_t> broken;
-    std::vector<Candidate> found;
+    std::vector<uint32_t> broken;       // contacts that broke, ascending
+    std::vector<Candidate> found;       // new contacts, canonical order
+    std::vector<uint32_t> border;       // particles whose contacts span two threads' ranges
+    std::vector<BorderLoad> border_loads;  // loads of the contacts of those, ascending
     double max_disp2 = 0;
   };
 
   int team_size() const;
   void prepare_scratch(int nth);
   void predict(int nth);
+  void mark_border(std::size_t lo, std::size_t hi, int nt, ThreadScratch& scratch);
   void update_neighbors(int nth);
   void contact_phase(double dt_twist, int nth);
   template <bool kPeriodic, bool kDamping>
   void evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, ThreadScratch& scratch);
   void scan_range(std::size_t lo, std::size_t hi, ThreadScratch& scratch) const;
+  void sum_border_loads(int nth);
   void apply_events(double dt_twist, int nth);
-  void gather_and_correct(bool correct_velocities, int nth);
+  void correct(bool correct_velocities, int nth);
   void mark_bonded();
   void set_bonded(int32_t i, int32_t j, uint8_t value);
   void adjacency_append(int32_t particle, uint32_t entry);
@@ -124,6 +137,7 @@ class System {
   void adjacency_renumber(int32_t particle, uint32_t from, uint32_t to);
   void remove_contact(std::size_t c);
   ContactLoad evaluate_new(const Candidate& cand, double dt_twist, ContactState& s, ChannelEnergy& dis) const;
+  void add_load(std::size_t i, std::size_t j, const ContactLoad& l);
 
   ContactParams params_;
   double dt_ = 0.1;
@@ -139,9 +153,14 @@ class System {
   double created_ = 0;
   std::vector<ChannelEnergy> particle_books_;
 
-  // Per-step scratch, sized to the particle count.
-  std::vector<Mat3> rotation_;
-  std::vector<Vec3> omega_pred_, v_half_;
+  // Per-step state. During a step particles_.v holds the half-step velocity v^{n+1/2} and
+  // particles_.force accumulates F^{n+1}; torque_new_ accumulates M^{n+1} (M^n, in
+  // particles_.torque, is needed until the correction). The predicted spin w^n + dt M^n / I1 is
+  // recomputed where needed rather than stored.
+  std::vector<Mat3> rotation_;  // this step's rotation of each particle (PHYSICS.md 2.4)
+  std::vector<Vec3> torque_new_;
+  std::vector<uint8_t> border_;  // 1: the particle's contacts span two threads' contact ranges
+  std::vector<std::size_t> contact_bounds_;  // this step's partition of the contacts among threads
   std::vector<ThreadScratch> scratch_;
   // Adjacency rows of adj_width_ entries; adj_count_[i] of them used.
   std::size_t adj_width_ = 0;

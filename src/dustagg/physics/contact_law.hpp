@@ -74,16 +74,35 @@ inline ChannelEnergy contact_energy(const ContactParams& p, const ContactState& 
   return e;
 }
 
-// Evaluates one live contact: inelastic corrections, forces, torques, twist update, given the
-// JKR normal force fn = F_n(g.delta) (the engine computes it for a block of contacts at a time,
-// which keeps the dependency chains short). s.n1, s.n2 must already be rotated to t_{n+1}. Adds
-// exact dissipation to `dissipated`. inv_d = 1/g.d. kDamping: whether p.damping may be nonzero
-// (k.v_rel_half is read only then). No root, division or branch in the common case (no slip).
-template <bool kDamping>
-inline ContactLoad evaluate_contact_kernel(const ContactParams& p, const ContactGeometry& g, double inv_d, double fn,
-                                           const ContactKinematics& k, double dt, ContactState& s,
-                                           ChannelEnergy& dissipated) {
+// The elastic loads of a contact (PHYSICS.md 2.5-2.8) from its pointers, normal and twist angle:
+// sliding force and torques (sliding::load, with the division by d as a product with inv_d),
+// rolling torque (rolling::torque1), twisting torque (twisting::torque1) and the JKR force fn.
+// Straight-line code: the engine runs it over blocks of contacts in loops the compiler vectorises,
+// and the scalar kernel below uses the very same function, so both give the same bits.
+[[gnu::always_inline]] inline ContactLoad elastic_loads(const ContactParams& p, const Vec3& nc, double inv_d, double fn,
+                                                        const Vec3& n1, const Vec3& n2, const Vec3& w,
+                                                        const Vec3& zeta, double phi) {
+  const Vec3 f_s = (p.k_s * dot(w, nc) * inv_d) * zeta;
+  const double ksr = p.k_s * p.r1;
+  const Vec3 mr = rolling::torque1(p.k_r, p.R, n1, n2);
+  const Vec3 mt = twisting::torque1(p.k_t, phi, nc);
+  return {fn * nc + f_s, (-ksr) * cross(n1, zeta) + mr + mt, ksr * cross(n2, zeta) - mr - mt};
+}
 
+// Whether a contact needs an inelastic correction this step (PHYSICS.md 2.5-2.7): its sliding or
+// rolling displacement or its (advanced) twist angle beyond the threshold.
+[[gnu::always_inline]] inline bool beyond_elastic(const ContactParams& p, const Vec3& zeta, const Vec3& xi, double phi) {
+  return (norm2(zeta) > p.xi_s_crit * p.xi_s_crit) | (norm2(xi) > p.xi_crit * p.xi_crit) | (std::abs(phi) > p.phi_crit);
+}
+
+// Evaluates one live contact: inelastic corrections, forces, torques, twist update, given the
+// JKR normal force fn = F_n(g.delta) (the engine computes it for a block of contacts at a time).
+// s.n1, s.n2 must already be rotated to t_{n+1}. Adds exact dissipation to `dissipated`.
+// inv_d = 1/g.d. kDamping: whether p.damping may be nonzero (k.v_rel_half is read only then).
+template <bool kDamping>
+[[gnu::always_inline]] inline ContactLoad evaluate_contact_kernel(const ContactParams& p, const ContactGeometry& g,
+                                                                  double inv_d, double fn, const ContactKinematics& k,
+                                                                  double dt, ContactState& s, ChannelEnergy& dissipated) {
   Vec3 w = sliding::w_vector(s.n1, s.n2, p.r1);
   Vec3 zeta = sliding::displacement(w, g.nc);
   Vec3 xi = rolling::displacement(s.n1, s.n2, p.R);
@@ -116,22 +135,15 @@ inline ContactLoad evaluate_contact_kernel(const ContactParams& p, const Contact
     dissipated.slide += us0 - sliding::energy(p.k_s, zeta);
   }
 
-  // Sliding force and torques (sliding::load, with the division by d replaced by inv_d), rolling
-  // torque (rolling::torque1), twisting (twisting::advance / clamp / torque1).
-  const Vec3 f_s = (p.k_s * dot(w, g.nc) * inv_d) * zeta;
-  const double ksr = p.k_s * p.r1;
-  const Vec3 mr = rolling::torque1(p.k_r, p.R, s.n1, s.n2);
-
   s.phi = twisting::advance(s.phi, dt, k.dw_old, s.nc_prev, k.dw_pred, g.nc);
   const double phi_abs = std::abs(s.phi);
   if (phi_abs > p.phi_crit) [[unlikely]] {
     const double twist_drop = twisting::clamp(s.phi, p.k_t, p.phi_crit);
     if (twist_drop > 0) dissipated.twist += p.slip_books_work ? p.k_t * p.phi_crit * (phi_abs - p.phi_crit) : twist_drop;
   }
-  const Vec3 mt = twisting::torque1(p.k_t, s.phi, g.nc);
   s.nc_prev = g.nc;
 
-  ContactLoad out{fn * g.nc + f_s, (-ksr) * cross(s.n1, zeta) + mr + mt, ksr * cross(s.n2, zeta) - mr - mt};
+  ContactLoad out = elastic_loads(p, g.nc, inv_d, fn, s.n1, s.n2, w, zeta, s.phi);
   if constexpr (kDamping) {
     if (p.damping > 0) {
       const damping::Result dr = damping::normal(p.damping, k.v_rel_half, g.nc);

@@ -98,23 +98,33 @@ inline InverseTable make_inverse_table() {
 inline const InverseTable kInverse = make_inverse_table();
 }  // namespace detail
 
+namespace detail {
+// Y = y - y_b >= 0 (clamped at the break point) from delta. The clamp as (Y + |Y|)/2, exact, so
+// that loops over many contacts vectorise without a select.
+inline double overlap_excess(double delta) {
+  const double Y = delta * kInvDelta0 - kYBreak;
+  return 0.5 * (Y + std::abs(Y));
+}
+// x = x_b + t g(s) on one piece of the table (Estrin's scheme: short dependency chains).
+[[gnu::always_inline]] inline double sqrt_alpha_from_piece(double t, double s, double c0, double c1, double c2, double c3,
+                                                           double c4, double c5, double c6, double c7) {
+  const double s2 = s * s, s4 = s2 * s2;
+  const double g = ((c0 + s * c1) + s2 * (c2 + s * c3)) + s4 * ((c4 + s * c5) + s2 * (c6 + s * c7));
+  return kXBreak + t * g;
+}
+}  // namespace detail
+
 // x = sqrt(alpha) as a function of delta (delta_c units) on the physical branch: the form the
 // contact kernel uses (F_n = 4 x^3 (x^3 - 1) needs no further root). Values below the break point
 // are clamped to it, like the closed form.
 inline double sqrt_alpha_of_delta(double delta) {
   using detail::InverseTable;
-  double Y = delta * kInvDelta0 - detail::kYBreak;
-  Y = Y > 0 ? Y : 0;
-  const double t = std::sqrt(Y);
+  const double t = std::sqrt(detail::overlap_excess(delta));
   if (!(t < InverseTable::kTMax)) [[unlikely]] return std::sqrt(alpha_of_delta_closed(delta));  // y > 63
   const double pos = t * InverseTable::kInvWidth;
   const int k = static_cast<int>(pos);
-  const double s = 2 * (pos - k) - 1;
   const double* c = detail::kInverse.c[k];
-  // Estrin's scheme: short dependency chains.
-  const double s2 = s * s, s4 = s2 * s2;
-  const double g = ((c[0] + s * c[1]) + s2 * (c[2] + s * c[3])) + s4 * ((c[4] + s * c[5]) + s2 * (c[6] + s * c[7]));
-  return detail::kXBreak + t * g;
+  return detail::sqrt_alpha_from_piece(t, 2 * (pos - k) - 1, c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]);
 }
 
 // alpha = a/a0 from delta (delta_c units); the fast inversion above.
