@@ -33,6 +33,17 @@ configure_file(cmake/version.hpp.in ${CMAKE_BINARY_DIR}/generated/dustagg/versio
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+# Neither flag changes a result: std::sqrt without the errno branch, and selects that may be
+# evaluated on all lanes. Together they let the contact loops vectorise (docs/performance.md).
+add_compile_options(-fno-math-errno -fno-trapping-math)
+# The host's vector units (AVX2/AVX-512) for the contact loops. -ffp-contract=off keeps every
+# result bit-identical to a portable build (no fused multiply-adds), so pinned regression values
+# and checkpoints stay valid across machines. Turn off for clusters whose compute nodes differ
+# from the node that builds.
+option(DUSTAGG_NATIVE "compile for the building machine's CPU (-march=native)" ON)
+if(DUSTAGG_NATIVE)
+  add_compile_options(-march=native -ffp-contract=off)
+endif()
 
 add_subdirectory(src/dustagg)
 if(DUSTAGG_BUILD_TESTS)
