@@ -119,6 +119,8 @@ void System::predict(int nparts) {
   const Vec3* m = particles_.torque.data();
   Vec3* m_new = torque_new_.data();
   Mat3* rot = rotation_.data();
+  Vec3* w_pred = spin_pred_.data();
+  const double spin_m = dt_ / params_.I1;
   const std::vector<Vec3>& xref = neighbors_.reference_positions();
   const bool track = neighbors_.valid() && xref.size() == n;
   const Box box = box_;
@@ -129,6 +131,7 @@ void System::predict(int nparts) {
       Vec3 vh = v[i] + hdt * f[i];
       Vec3 xi = x[i] + dt * vh;
       rot[i] = rotation_matrix_step(dt * w[i] + rot_m * m[i]);
+      w_pred[i] = w[i] + spin_m * m[i];  // the twist's predicted spin (PHYSICS.md 2.7), once per particle
       if (box.periodic) {
         for (int a = 0; a < 3; ++a) {
           const double s = std::floor(xi[a] / box.L);
@@ -182,12 +185,30 @@ struct Lanes3 {
 };
 struct alignas(64) ContactBlock {
   Lanes3 n1, n2, r, dw_old, dw_pred, nc_prev, nc, f1, t1, t2;
+  double rot1[9][kBlock], rot2[9][kBlock];  // this step's rotations of particles i and j
   double phi[kBlock], d[kBlock], inv_d[kBlock], t[kBlock], pos[kBlock], s[kBlock], fn[kBlock];
   double coef[jkr::detail::InverseTable::kDegree + 1][kBlock];
   // Nonzero: broken, beyond the elastic limits or beyond the JKR table: the scalar path. A double,
   // not a bool: with SSE2 the compiler vectorises masks only at the width of the data.
   double slow[kBlock];
 };
+
+// Lane b of n <- rot n, renormalised by the Newton step of renormalized() (vec3.hpp), the same
+// operations in the same order. Returns 1 where |rot n|^2 - 1 is beyond that step's range (the
+// caller redoes the block exactly), else 0; branch-free so that the loop over lanes vectorises.
+[[gnu::always_inline]] inline double rotate_lane(const double (&m)[9][kBlock], Lanes3& n, std::size_t b) {
+  const double x = n.x[b], y = n.y[b], z = n.z[b];
+  const double rx = m[0][b] * x + m[1][b] * y + m[2][b] * z;
+  const double ry = m[3][b] * x + m[4][b] * y + m[5][b] * z;
+  const double rz = m[6][b] * x + m[7][b] * y + m[8][b] * z;
+  const double n2 = rx * rx + ry * ry + rz * rz;
+  const double e = n2 - 1;
+  const double g = 1.5 - 0.5 * n2;
+  n.x[b] = g * rx;
+  n.y[b] = g * ry;
+  n.z[b] = g * rz;
+  return static_cast<double>((e > 1e-6) | (e < -1e-6));
+}
 }  // namespace
 
 // Rotates the pointers, breaks over-stretched contacts, evaluates the rest and adds their loads to
@@ -205,10 +226,9 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
   const double kBelowTMax = std::nextafter(InverseTable::kTMax, 0.0);
   const ContactParams& p = params_;
   const double break_d = 2 * p.r1 - p.delta_break, two_r1 = 2 * p.r1;
-  const double spin_m = dt_ / params_.I1;
   const Vec3* x = particles_.x.data();
   const Vec3* w = particles_.omega.data();
-  const Vec3* m0 = particles_.torque.data();
+  const Vec3* w_pred = spin_pred_.data();
   const Vec3* vh = particles_.v.data();
   const Mat3* rot = rotation_.data();
   const uint8_t* border = border_.data();
@@ -229,17 +249,17 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
       __builtin_prefetch(reinterpret_cast<const char*>(&rot[j]) + 64);
       __builtin_prefetch(&x[j]);
       __builtin_prefetch(&w[j]);
-      __builtin_prefetch(&m0[j]);
+      __builtin_prefetch(&w_pred[j]);
       __builtin_prefetch(&f_new[j], 1);
       __builtin_prefetch(&m_new[j], 1);
     }
-    // (A) gather
+    // (A) gather (scalar), then rotate and renormalise the pointers (vectorised; the rare lane
+    // whose norm has drifted beyond the Newton step's range is redone exactly, as in renormalized).
     for (std::size_t b = 0; b < nb; ++b) {
       const std::size_t c = base + b;
       const auto [i, j] = pair[c];
-      ContactState& st = state[c];
-      st.n1 = renormalized(rot[i] * st.n1);
-      st.n2 = renormalized(rot[j] * st.n2);
+      const ContactState& st = state[c];
+      for (int e = 0; e < 9; ++e) { blk.rot1[e][b] = rot[i].m[e]; blk.rot2[e][b] = rot[j].m[e]; }
       blk.n1.set(b, st.n1);
       blk.n2.set(b, st.n2);
       blk.nc_prev.set(b, st.nc_prev);
@@ -254,7 +274,16 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
         if ((sh[0] | sh[1] | sh[2]) != 0) [[unlikely]] sh = {0, 0, 0};
       }
       blk.dw_old.set(b, w[i] - w[j]);
-      blk.dw_pred.set(b, (w[i] + spin_m * m0[i]) - (w[j] + spin_m * m0[j]));
+      blk.dw_pred.set(b, w_pred[i] - w_pred[j]);
+    }
+    double redo = 0;
+    for (std::size_t b = 0; b < nb; ++b) redo += rotate_lane(blk.rot1, blk.n1, b) + rotate_lane(blk.rot2, blk.n2, b);
+    if (redo != 0) [[unlikely]] {
+      for (std::size_t b = 0; b < nb; ++b) {
+        const std::size_t c = base + b;
+        blk.n1.set(b, renormalized(rot[pair[c][0]] * state[c].n1));
+        blk.n2.set(b, renormalized(rot[pair[c][1]] * state[c].n2));
+      }
     }
     // (B) distance, normal (r12 / d by division, not by 1/d: exact for axis-aligned pairs, so that
     // a head-on collision keeps its tangential books exactly zero), position in the JKR table.
@@ -302,6 +331,8 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
       const std::size_t c = base + b;
       const auto [i, j] = pair[c];
       ContactState& st = state[c];
+      st.n1 = blk.n1.get(b);
+      st.n2 = blk.n2.get(b);
       const double d = blk.d[b];
       ContactLoad l;
       if (blk.slow[b] != 0) [[unlikely]] {
@@ -601,10 +632,19 @@ void System::correct(bool correct_velocities, int nparts) {
   });
 }
 
+// The predicted spins as predict() computes them, for a contact phase without a predictor before it.
+void System::fill_spin_pred() {
+  const std::size_t n = particles_.size();
+  const double spin_m = dt_ / params_.I1;
+  spin_pred_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) spin_pred_[i] = particles_.omega[i] + spin_m * particles_.torque[i];
+}
+
 void System::initialize() {
   const std::size_t n = particles_.size();
   particle_books_.resize(n);
   rotation_.assign(n, Mat3{});
+  fill_spin_pred();
   torque_new_.assign(n, Vec3{});
   border_.assign(n, 0);
   const int nparts = team_size();
@@ -629,6 +669,7 @@ void System::resume() {
   const std::size_t n = particles_.size();
   particle_books_.resize(n);
   rotation_.assign(n, Mat3{});
+  fill_spin_pred();
   torque_new_.assign(n, Vec3{});
   border_.assign(n, 0);
   neighbors_.invalidate();

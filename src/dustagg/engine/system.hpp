@@ -120,6 +120,7 @@ class System {
 
   int team_size() const;
   void prepare_scratch(int nth);
+  void fill_spin_pred();
   void predict(int nth);
   void mark_border(std::size_t lo, std::size_t hi, int nt, ThreadScratch& scratch);
   void update_neighbors(int nth);
@@ -158,6 +159,7 @@ class System {
   // particles_.torque, is needed until the correction). The predicted spin w^n + dt M^n / I1 is
   // recomputed where needed rather than stored.
   std::vector<Mat3> rotation_;  // this step's rotation of each particle (PHYSICS.md 2.4)
+  std::vector<Vec3> spin_pred_;  // w^n + dt M^n / I1: the predicted spin of the twist update
   std::vector<Vec3> torque_new_;
   std::vector<uint8_t> border_;  // 1: the particle's contacts span two threads' contact ranges
   std::vector<std::size_t> contact_bounds_;  // this step's partition of the contacts among threads
