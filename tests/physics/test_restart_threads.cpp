@@ -4,10 +4,12 @@
 // pointers slip during the run (and after the restart point).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <sstream>
 #include <string>
 
+#include "dustagg/build/compress.hpp"
 #include "dustagg/collide/two_body.hpp"
 #include "dustagg/engine/checkpoint.hpp"
 #include "helpers.hpp"
@@ -105,9 +107,12 @@ TEST(Restart, RejectsCorruptState) {
 TEST(Threads, ResultsDoNotDependOnThreadCount) {
   // omp_set_num_threads(1) vs (2): bitwise identical. 300 steps: the bodies are in contact and
   // pointers slip; kept short because a 2-thread team is slow on a loaded 2-core machine.
+  // The system is far below the size at which the engine forks a team; set_parallel_min(0) makes it
+  // fork anyway, so that the two-part path (border particles, per-part event lists) really runs.
   auto run_with = [](int threads) {
     ScopedThreads t(threads);
     System sys = collision(0.1);
+    sys.set_parallel_min(0);
     sys.run(300);
     return sys;
   };
@@ -115,6 +120,36 @@ TEST(Threads, ResultsDoNotDependOnThreadCount) {
   ASSERT_GT(one.contacts().size(), 126u);  // a contact between the bodies exists
   ASSERT_GT(one.energy().dissipated.roll, 0.0);  // and pointers have slipped
   ASSERT_GT(one.created_energy(), 0.0);
+  const System two = run_with(2);
+  expect_bitwise_equal(one, two);
+}
+
+TEST(Threads, PeriodicDampedCompressionDoesNotDependOnThreadCount) {
+  // The compression path (periodic minimum images, moving boundaries, relaxation damping): a BCCA
+  // in its periodic cell squeezed against its own images, on 1 and 2 threads, forced parallel.
+  const auto& mc = tsupport::ice_constants();
+  auto run_with = [&](int threads) {
+    ScopedThreads t(threads);
+    Aggregate cell = make_initial_cell(tsupport::clean_bcca(7, 5, tsupport::equilibrium_bond(), 3.0), mc.r1);
+    const double L1 = first_image_contact_side(cell, mc.r1);
+    cell.box.L = L1;
+    for (Vec3& p : cell.particles.x)
+      for (int k = 0; k < 3; ++k) p[k] -= L1 * std::floor(p[k] / L1);
+    ContactParams p = tsupport::ice_params();
+    p.damping = 0.01;
+    System sys = make_system(std::move(cell), p, 0.1);
+    sys.set_parallel_min(0);
+    const double rate = 2e-3;  // fast: the images are pushed into each other within the run
+    for (int k = 1; k <= 1500; ++k) {
+      const double L = L1 * std::exp(-rate * 0.1 * k);
+      sys.set_box(L, -rate * L);
+      sys.step();
+    }
+    return sys;
+  };
+  const System one = run_with(1);
+  ASSERT_GT(one.contacts().size(), 130u);  // contacts beyond the 127 bonds, through the faces
+  ASSERT_GT(one.energy().dissipated.damp, 0.0);
   const System two = run_with(2);
   expect_bitwise_equal(one, two);
 }

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "dustagg/engine/deterministic_sum.hpp"
+
 #include "dustagg/engine/box.hpp"
 
 namespace dustagg {
@@ -13,6 +15,9 @@ namespace dustagg {
 class NeighborList {
  public:
   void configure(double cutoff, double skin) { cutoff_ = cutoff; skin_ = skin; }
+  // Lists of at most this many particles are built on one thread (tests lower it to exercise the
+  // parallel build on small systems; the list does not depend on it).
+  void set_parallel_min(std::size_t n) { parallel_min_ = n; }
   double cutoff() const { return cutoff_; }
   double skin() const { return skin_; }
 
@@ -37,6 +42,7 @@ class NeighborList {
  private:
   void build_brute_force(const std::vector<Vec3>& x, const Box& box);
   double cutoff_ = 0, skin_ = 0;
+  std::size_t parallel_min_ = kParallelMin;
   bool valid_ = false;
   long builds_ = 0;
   std::vector<Vec3> x_ref_;

@@ -60,7 +60,7 @@ void System::set_box(double L, double Ldot) {
 // Small systems run on one thread: forking a team for a few hundred particles costs more than it
 // saves (kParallelMin). The results do not depend on this choice.
 int System::team_size() const {
-  return particles_.size() > kParallelMin ? std::max(1, omp_get_max_threads()) : 1;
+  return particles_.size() > parallel_min_ ? std::max(1, omp_get_max_threads()) : 1;
 }
 
 // Per-part scratch and this step's partition of the contacts among the parts.

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "dustagg/engine/box.hpp"
+#include "dustagg/engine/deterministic_sum.hpp"
 #include "dustagg/engine/contact_table.hpp"
 #include "dustagg/engine/neighbor_list.hpp"
 #include "dustagg/engine/particles.hpp"
@@ -42,6 +43,10 @@ class System {
   const StepTimers& timers() const { return timers_; }
   StepTimers& timers() { return timers_; }
   const NeighborList& neighbors() const { return neighbors_; }
+
+  // Systems of at most this many particles step on one thread (kParallelMin by default). Results do
+  // not depend on it; tests lower it so that small systems exercise the multi-threaded paths.
+  void set_parallel_min(std::size_t n) { parallel_min_ = n; neighbors_.set_parallel_min(n); }
 
   // Periodic cell side and its rate for the coming step (moving boundaries).
   void set_box(double L, double Ldot);
@@ -159,6 +164,7 @@ class System {
   // particles_.torque, is needed until the correction). The predicted spin w^n + dt M^n / I1 is
   // recomputed where needed rather than stored.
   std::vector<Mat3> rotation_;  // this step's rotation of each particle (PHYSICS.md 2.4)
+  std::size_t parallel_min_ = kParallelMin;
   std::vector<Vec3> spin_pred_;  // w^n + dt M^n / I1: the predicted spin of the twist update
   std::vector<Vec3> torque_new_;
   std::vector<uint8_t> border_;  // 1: the particle's contacts span two threads' contact ranges
