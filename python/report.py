@@ -141,7 +141,13 @@ def fig_maps(results, out):
             ax.plot(v, m1 * v ** (-4.0 / 3.0), "k--", label=f"fit m_v1={m1:.2e} g")
         else:
             above = all(t["above_grid"] for t in pa["thresholds"])
-            ax.text(0.03, 0.05, "no threshold in the grid: " + ("all stick" if above else "undefined"),
+            lo = pa["fit"].get("m_v1_lower_g")
+            if lo:
+                v = np.logspace(np.log10(min(m["v_m_per_s"] for m in pts)), np.log10(max(m["v_m_per_s"] for m in pts)), 50)
+                ax.plot(v, lo * v ** (-4.0 / 3.0), color="gray", ls=":", label=f"m_bounce > {lo:.2e} g (v/1 m/s)^-4/3")
+                ax.legend(fontsize=8)
+            ax.text(0.03, 0.05, "no threshold in the grid: " + ("all stick" if above else "undefined")
+                    + ("\nbound from the largest sticking mass" if lo else ""),
                     transform=ax.transAxes, fontsize=8, bbox=dict(fc="#fff3cd"))
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -159,9 +165,26 @@ def fig_maps(results, out):
 def fig_mv1(results, out):
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     pts = [(pa["phi"], pa["P_comp_Pa"], pa["fit"]["m_v1_g"]) for pa in results.get("per_phi", []) if pa["fit"]["m_v1_g"]]
+    bounds = [(pa["phi"], pa["P_comp_Pa"], pa["fit"]["m_v1_lower_g"]) for pa in results.get("per_phi", [])
+              if not pa["fit"]["m_v1_g"] and pa["fit"].get("m_v1_lower_g")]
+    if bounds:
+        bphi, bP, bm = zip(*bounds)
+        for ax, x in zip(axes, (bphi, bP)):
+            ax.errorbar(x, bm, yerr=[[0] * len(bm), [1.5 * b for b in bm]], lolims=True, fmt="_", ms=16, mew=2,
+                        color="gray", capsize=0, label="m_v1 lower bound (all stick in the grid)")
+            ax.margins(x=0.25, y=0.3)
+            ax.legend(fontsize=8)
     if not pts:
-        for ax in axes:
-            note(ax, "no m_v1: no bouncing threshold inside this study's grid")
+        for ax, lab in zip(axes, ["filling factor phi", "P_comp(phi) (Pa)"]):
+            if bounds:
+                ax.set_yscale("log")
+                ax.set_xlabel(lab)
+                ax.set_ylabel("m_v1 (g)")
+                ax.set_title("no threshold inside the grid: lower bounds only", fontsize=9)
+            else:
+                note(ax, "no m_v1: no bouncing threshold inside this study's grid")
+        if bounds:
+            axes[1].set_xscale("log")
         return save(fig, out, "m_v1.png")
     phi, P, m = zip(*pts)
     boot = {b["phi"]: b["m_v1_g"] for b in results.get("bootstrap", {}).get("m_v1", [])}
@@ -281,7 +304,7 @@ def fig_efficiencies(db, out):
     return save(fig, out, "efficiencies.png")
 
 
-def fig_disk(out):
+def fig_disk(out, bound_only=False):
     fig, ax = plt.subplots(figsize=(6.5, 4.4))
     p = os.path.join(out, "disk.json")
     if not os.path.exists(p):
@@ -295,7 +318,8 @@ def fig_disk(out):
     for entry in d.get("results", []):
         c = entry.get("curve", {})
         if c.get("R_um"):
-            ax.plot(c["R_um"], c["v_bounce_m_s"], "--", label=f"v_bounce phi={entry['phi']}")
+            what = "v_bounce lower bound" if bound_only else "v_bounce"
+            ax.plot(c["R_um"], c["v_bounce_m_s"], "--", label=f"{what} phi={entry['phi']}")
         if entry.get("R_max_um"):
             ax.axvline(entry["R_max_um"], ls=":", color="gray")
     ax.set_xscale("log")
@@ -305,6 +329,8 @@ def fig_disk(out):
     title = "Disk: collision velocity vs bouncing threshold"
     if d.get("placeholder_disk"):
         title += "\n(PLACEHOLDER disk parameters, not Ueda+24)"
+    if bound_only:
+        title += "\n(m_v1 lower bounds: every collision of the grid stuck; R_max is a lower bound)"
     ax.set_title(title, fontsize=10)
     ax.legend(fontsize=8)
     return save(fig, out, "disk.png"), d
@@ -331,7 +357,8 @@ def main(argv):
     figs.append((fig_pressure(d, out, pressure_scale), "Compression: virial pressure against P_comp(phi) of Tatsuuma et al. (2023)."))
     figs.append((fig_energy(db, out), "Energy time series of chosen collisions: delta_agg, K_agg, Delta U, dissipation by channel, U_bind."))
     figs.append((fig_efficiencies(db, out), "Conversion efficiencies against velocity (compression, transition, stretching)."))
-    name, disk = fig_disk(out)
+    bound_only = not results.get("m_v1_g") and bool(results.get("m_v1_lower_g"))
+    name, disk = fig_disk(out, bound_only)
     figs.append((name, "Disk application: collision velocity of equal-sized aggregates against v_bounce(R)."))
     runs = rows(db, "SELECT COUNT(*) n, SUM(outcome='stick') s, SUM(outcome='bounce') b, SUM(outcome='fragment') f, "
                     "MAX(energy_error_rel) e FROM collisions")[0]
@@ -346,7 +373,9 @@ def main(argv):
     for pa in results.get("per_phi", []):
         nth = sum(1 for t in pa["thresholds"] if t["m_crit_g"])
         m1 = pa["fit"]["m_v1_g"]
-        h.append(f"<tr><td>{pa['phi']}</td><td>{pa['P_comp_Pa']:.3e}</td><td>{'%.3e' % m1 if m1 else 'none in grid'}</td>"
+        lo = pa["fit"].get("m_v1_lower_g")
+        m1_text = "%.3e" % m1 if m1 else ("&gt; %.3e (lower bound: all stick)" % lo if lo else "none in grid")
+        h.append(f"<tr><td>{pa['phi']}</td><td>{pa['P_comp_Pa']:.3e}</td><td>{m1_text}</td>"
                  f"<td>{pa['fit']['sigma_log_dex'] if pa['fit']['sigma_log_dex'] is not None else '-'}</td>"
                  f"<td>{nth}/{len(pa['thresholds'])}</td></tr>")
     h.append("</table>")
@@ -361,6 +390,9 @@ def main(argv):
         h.append("<h2>Disk</h2>")
         if disk.get("placeholder_disk"):
             h.append("<p><b>Placeholder disk parameters</b> (PHYSICS.md A17), not the Ueda et al. (2024) IM Lup model.</p>")
+        if bound_only:
+            h.append("<p><b>Lower bounds</b>: no collision of this grid bounced, so m_v1 is bounded from below by the "
+                     "largest sticking mass; v_bounce and R_max below are lower bounds.</p>")
         h.append("<table><tr><th>phi</th><th>R_max (um)</th><th>v_imp(R_max) (m/s)</th></tr>")
         for e in disk.get("results", []):
             h.append(f"<tr><td>{e.get('phi')}</td><td>{e.get('R_max_um')}</td><td>{e.get('v_imp_at_R_max_m_s')}</td></tr>")

@@ -99,6 +99,25 @@ TEST(FixedSlopeFit, ScatterDefinitions) {
   EXPECT_FALSE(fit_fixed_slope({}).ok());
 }
 
+TEST(FixedSlopeFit, BoundsWhereNoThresholdLiesInsideTheGrid) {
+  // Sticking up to the grid's largest mass at v gives m_v1 > m_max v^(4/3); bouncing already at
+  // the smallest mass gives m_v1 < m_min v^(4/3). The tightest over v < 10 m/s; 12.6 m/s is ignored.
+  auto column = [](double v, bool above, double m_min, double m_max) {
+    VelocityThreshold t{v, critical_mass({{m_min, above ? 1.0 : 0.0}, {m_max, above ? 1.0 : 0.0}})};
+    return t;
+  };
+  const std::vector<VelocityThreshold> sticks = {column(2.0, true, 1.0, 4.0), column(5.0, true, 1.0, 3.0),
+                                                 column(12.6, true, 1.0, 100.0)};
+  const SlopeFit f = fit_fixed_slope(sticks);
+  EXPECT_FALSE(f.ok());
+  EXPECT_NEAR(f.m_v1_lower_kg, 3.0 * std::pow(5.0, 4.0 / 3.0), 1e-12);  // 3 * 8.55 > 4 * 2.52
+  EXPECT_TRUE(std::isnan(f.m_v1_upper_kg));
+  const std::vector<VelocityThreshold> bounces = {column(2.0, false, 2.0, 4.0), column(8.0, false, 1.0, 3.0)};
+  const SlopeFit g = fit_fixed_slope(bounces);
+  EXPECT_NEAR(g.m_v1_upper_kg, 2.0 * std::pow(2.0, 4.0 / 3.0), 1e-12);  // 5.04 < 1 * 16
+  EXPECT_TRUE(std::isnan(g.m_v1_lower_kg));
+}
+
 TEST(BounceVelocity, ExponentAndPaperExample) {
   EXPECT_DOUBLE_EQ(v_bounce_m_s(3e-9, 3e-9), 1.0);                    // definition of m_v1
   EXPECT_NEAR(v_bounce_m_s(16.0, 1.0), 0.125, 1e-15);                  // exponent -3/4

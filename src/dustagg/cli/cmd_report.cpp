@@ -47,8 +47,18 @@ void add_report_command(CLI::App& app) {
     // The disk application with the study's own m_v1, when it found any.
     const fs::path disk_json = d / "report" / "disk.json";
     fs::remove(disk_json);
-    if (rep.results.contains("m_v1_g") && !rep.results["m_v1_g"].empty()) {
-      std::string c = quote(self_executable()) + " disk --results " + quote((d / "results.json").string()) + " --json";
+    // Without any, with the lower bounds that the all-sticking grid puts on m_v1 (the figure and
+    // the page say that the curves and sizes are then lower bounds).
+    const bool fitted = rep.results.contains("m_v1_g") && !rep.results["m_v1_g"].empty();
+    const bool bounded = rep.results.contains("m_v1_lower_g") && !rep.results["m_v1_lower_g"].empty();
+    if (fitted || bounded) {
+      std::string c = quote(self_executable()) + " disk";
+      if (fitted) {
+        c += " --results " + quote((d / "results.json").string());
+      } else {
+        for (const auto& [phi, m] : rep.results["m_v1_lower_g"].items()) c += fmt::format(" --m-v1 {}={:.17g}", phi, m.get<double>());
+      }
+      c += " --json";
       if (!spec.disk_file.empty()) c += " --disk " + quote(spec.disk_file);
       c += " > " + quote(disk_json.string() + ".tmp") + " && mv " + quote(disk_json.string() + ".tmp") + " " + quote(disk_json.string());
       if (run_shell(c) != 0) fmt::print(stderr, "dustagg: warning: the disk application failed; its figure will say so\n");

@@ -50,13 +50,16 @@ nlohmann::json analyse_study(const StudySpec& spec, const std::vector<CollisionR
     nlohmann::json th = nlohmann::json::array();
     for (const auto& t : pa.thresholds)
       th.push_back({{"v_m_per_s", t.v_m_s}, {"m_crit_g", finite_or_null(t.threshold.m_crit_kg * 1e3)},
-                    {"above_grid", t.threshold.above_grid}, {"below_grid", t.threshold.below_grid}});
+                    {"above_grid", t.threshold.above_grid}, {"below_grid", t.threshold.below_grid},
+                    {"m_min_g", finite_or_null(t.threshold.m_min_kg * 1e3)}, {"m_max_g", finite_or_null(t.threshold.m_max_kg * 1e3)}});
     per_phi.push_back({{"phi", pa.phi},
                        {"P_comp_Pa", study::P_comp_Pa(pa.phi, opt.pressure_scale_Pa)},
                        {"thresholds", th},
                        {"fit", {{"slope", pa.fit.slope}, {"m_v1_g", finite_or_null(pa.fit.m_v1_kg * 1e3)},
                                 {"sigma_log_dex", finite_or_null(pa.fit.sigma_log_dex)},
-                                {"sigma_m_g", finite_or_null(pa.fit.sigma_m_kg * 1e3)}, {"n_used", pa.fit.n_used}}}});
+                                {"sigma_m_g", finite_or_null(pa.fit.sigma_m_kg * 1e3)}, {"n_used", pa.fit.n_used},
+                                {"m_v1_lower_g", finite_or_null(pa.fit.m_v1_lower_kg * 1e3)},
+                                {"m_v1_upper_g", finite_or_null(pa.fit.m_v1_upper_kg * 1e3)}}}});
   }
   nlohmann::json out = {{"threshold_f", spec.threshold},
                         {"fit_v_max_m_per_s", spec.fit_v_max_m_s},
@@ -73,6 +76,15 @@ nlohmann::json analyse_study(const StudySpec& spec, const std::vector<CollisionR
   for (const auto& pa : an.per_phi)
     if (pa.fit.ok()) m_v1[fmt_phi(pa.phi)] = pa.fit.m_v1_kg * 1e3;
   out["m_v1_g"] = m_v1;
+  // Where no threshold lies inside the grid, the bounds that the grid's outcomes still put on m_v1.
+  nlohmann::json lower = nlohmann::json::object(), upper = nlohmann::json::object();
+  for (const auto& pa : an.per_phi) {
+    if (pa.fit.ok()) continue;
+    if (std::isfinite(pa.fit.m_v1_lower_kg)) lower[fmt_phi(pa.phi)] = pa.fit.m_v1_lower_kg * 1e3;
+    if (std::isfinite(pa.fit.m_v1_upper_kg)) upper[fmt_phi(pa.phi)] = pa.fit.m_v1_upper_kg * 1e3;
+  }
+  out["m_v1_lower_g"] = lower;
+  out["m_v1_upper_g"] = upper;
   if (spec.bootstrap > 0 && !cells.empty()) {
     study::BootstrapOptions bo;
     bo.replicates = spec.bootstrap;

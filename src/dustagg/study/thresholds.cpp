@@ -23,6 +23,8 @@ ThresholdResult critical_mass(const std::vector<GridPoint>& points, double f_thr
       throw std::invalid_argument("critical_mass: masses must be strictly increasing");
   }
   ThresholdResult r;
+  r.m_min_kg = points.front().mass_kg;
+  r.m_max_kg = points.back().mass_kg;
   // 8.2 step 4: bouncing already at the smallest mass means the threshold lies below the grid,
   // whatever happens further up.
   if (points.front().f_mean < f_threshold) {
@@ -49,7 +51,17 @@ SlopeFit fit_fixed_slope(const std::vector<VelocityThreshold>& thresholds, doubl
   fit.slope = slope;
   std::vector<std::pair<double, double>> used;  // (log10 v, log10 m_crit)
   for (const VelocityThreshold& t : thresholds) {
-    if (!(t.v_m_s > 0) || !(t.v_m_s < v_max_m_s) || !t.threshold.defined()) continue;
+    if (!(t.v_m_s > 0) || !(t.v_m_s < v_max_m_s)) continue;
+    const double scale = std::pow(t.v_m_s, -slope);  // m_v1 = m_bounce(v) v^-slope
+    if (t.threshold.above_grid && std::isfinite(t.threshold.m_max_kg)) {
+      const double lo = t.threshold.m_max_kg * scale;
+      if (!(fit.m_v1_lower_kg >= lo)) fit.m_v1_lower_kg = lo;  // NaN-safe max
+    }
+    if (t.threshold.below_grid && std::isfinite(t.threshold.m_min_kg)) {
+      const double hi = t.threshold.m_min_kg * scale;
+      if (!(fit.m_v1_upper_kg <= hi)) fit.m_v1_upper_kg = hi;  // NaN-safe min
+    }
+    if (!t.threshold.defined()) continue;
     used.emplace_back(std::log10(t.v_m_s), std::log10(t.threshold.m_crit_kg));
   }
   fit.n_used = static_cast<int>(used.size());

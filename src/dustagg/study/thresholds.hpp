@@ -30,6 +30,7 @@ struct ThresholdResult {
   double m_crit_kg = kNaN;  // NaN unless defined()
   bool above_grid = false;  // f >= 0.5 at every mass: no threshold inside the grid
   bool below_grid = false;  // f < 0.5 already at the smallest mass
+  double m_min_kg = kNaN, m_max_kg = kNaN;  // the column's mass range (bounds when undefined)
   bool defined() const { return !above_grid && !below_grid; }
 };
 
@@ -58,6 +59,11 @@ struct SlopeFit {
   double sigma_log_dex = kNaN;  // sqrt(sum r^2 / (n-1)) (A13); NaN for n < 2
   double sigma_m_kg = kNaN;     // m_v1 (10^sigma_log - 1) (A13)
   int n_used = 0;
+  // Where no column has a threshold inside the grid the data still bound m_v1 under the same
+  // fixed-slope law: sticking up to m_max at v means m_v1 > m_max v^-slope; bouncing already at
+  // m_min means m_v1 < m_min v^-slope. Tightest bounds over the same columns as the fit (v < v_max);
+  // NaN where no column gives one.
+  double m_v1_lower_kg = kNaN, m_v1_upper_kg = kNaN;
   bool ok() const { return n_used > 0; }
 };
 
