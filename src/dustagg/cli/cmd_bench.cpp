@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -211,6 +212,8 @@ void run_sizes(const BenchArgs& a) {
       totals.push_back(v);
     }
   }
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+  if (self.find('\'') != std::string::npos) throw std::runtime_error("the executable's path contains a quote: " + self);
   nlohmann::json rows = nlohmann::json::array();
   if (!a.json)
     fmt::print("{:>9} {:>6} {:>9} {:>13} {:>11} {:>9} {:>9} {:>9} {:>9}\n", "monomers", "steps", "steps/s", "part-steps/s",
@@ -218,7 +221,8 @@ void run_sizes(const BenchArgs& a) {
   for (const long total : totals) {
     const long steps = a.steps_given ? a.steps : steps_for(total);
     // Each size in a child process: its peak resident memory is then its own.
-    std::string cmd = fmt::format("/proc/self/exe bench --json --monomers {} --steps {}{}{}", total / 2, steps,
+    // The path itself: under popen, /proc/self/exe would name the shell.
+    std::string cmd = fmt::format("'{}' bench --json --monomers {} --steps {}{}{}", self, total / 2, steps,
                                   a.threads > 0 ? fmt::format(" --threads {}", a.threads) : "", a.no_sort ? " --no-sort" : "");
     FILE* pipe = popen(cmd.c_str(), "r");
     if (!pipe) throw std::runtime_error("cannot run " + cmd);
