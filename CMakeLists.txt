@@ -36,13 +36,27 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # Neither flag changes a result: std::sqrt without the errno branch, and selects that may be
 # evaluated on all lanes. Together they let the contact loops vectorise (docs/performance.md).
 add_compile_options(-fno-math-errno -fno-trapping-math)
-# The host's vector units (AVX2/AVX-512) for the contact loops. -ffp-contract=off keeps every
-# result bit-identical to a portable build (no fused multiply-adds), so pinned regression values
-# and checkpoints stay valid across machines. Turn off for clusters whose compute nodes differ
-# from the node that builds.
-option(DUSTAGG_NATIVE "compile for the building machine's CPU (-march=native)" ON)
-if(DUSTAGG_NATIVE)
-  add_compile_options(-march=native -ffp-contract=off)
+# Vector units for the contact loops: x86-64-v3 (AVX2, FMA; every x86 server since 2013-2017) when
+# the building machine has them. Not -march=native: AVX-512 code gains little over AVX2 in these
+# loops, runs on fewer nodes of a mixed cluster, and valgrind cannot execute it. -ffp-contract=off
+# keeps every result bit-identical to a portable build (no fused multiply-adds), so pinned
+# regression values and checkpoints stay valid across machines. DUSTAGG_ARCH="" turns it off;
+# any -march value may be given instead.
+set(DUSTAGG_ARCH "auto" CACHE STRING "-march for the build: auto (x86-64-v3 where the host has AVX2+FMA), empty for none, or a value")
+set(_dustagg_march "")
+if(DUSTAGG_ARCH STREQUAL "auto")
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND EXISTS /proc/cpuinfo)
+    file(STRINGS /proc/cpuinfo _dustagg_flags REGEX "^flags" LIMIT_COUNT 1)
+    if(_dustagg_flags MATCHES " avx2" AND _dustagg_flags MATCHES " fma" AND _dustagg_flags MATCHES " bmi2")
+      set(_dustagg_march "x86-64-v3")
+    endif()
+  endif()
+elseif(NOT DUSTAGG_ARCH STREQUAL "")
+  set(_dustagg_march "${DUSTAGG_ARCH}")
+endif()
+if(_dustagg_march)
+  message(STATUS "dustagg: -march=${_dustagg_march} -ffp-contract=off")
+  add_compile_options(-march=${_dustagg_march} -ffp-contract=off)
 endif()
 
 add_subdirectory(src/dustagg)

@@ -186,6 +186,7 @@ struct Lanes3 {
 struct alignas(64) ContactBlock {
   Lanes3 n1, n2, r, dw_old, dw_pred, nc_prev, nc, f1, t1, t2;
   double rot1[9][kBlock], rot2[9][kBlock];  // this step's rotations of particles i and j
+  double redo[kBlock];                       // nonzero: renormalise this lane exactly
   double phi[kBlock], d[kBlock], inv_d[kBlock], t[kBlock], pos[kBlock], s[kBlock], fn[kBlock];
   double coef[jkr::detail::InverseTable::kDegree + 1][kBlock];
   // Nonzero: broken, beyond the elastic limits or beyond the JKR table: the scalar path. A double,
@@ -276,8 +277,9 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
       blk.dw_old.set(b, w[i] - w[j]);
       blk.dw_pred.set(b, w_pred[i] - w_pred[j]);
     }
-    double redo = 0;
-    for (std::size_t b = 0; b < nb; ++b) redo += rotate_lane(blk.rot1, blk.n1, b) + rotate_lane(blk.rot2, blk.n2, b);
+    for (std::size_t b = 0; b < nb; ++b) blk.redo[b] = rotate_lane(blk.rot1, blk.n1, b) + rotate_lane(blk.rot2, blk.n2, b);
+    double redo = 0;  // a max, not a sum: the reduction then vectorises without reassociation
+    for (std::size_t b = 0; b < nb; ++b) redo = std::max(redo, blk.redo[b]);
     if (redo != 0) [[unlikely]] {
       for (std::size_t b = 0; b < nb; ++b) {
         const std::size_t c = base + b;
