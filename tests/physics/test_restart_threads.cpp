@@ -89,6 +89,28 @@ TEST(Restart, CheckpointContinuesBitForBit) {
   expect_bitwise_equal(straight, resumed);
 }
 
+TEST(Restart, ReadsVersionOneStates) {
+  // Version 1 also stored each contact's latest loads, between the contact books and the monomer
+  // books. Such a file (made here from a version 2 one) still reads, to the same state.
+  ScopedThreads one(1);
+  System sys = collision(0.1);
+  sys.run(200);
+  std::stringstream v2(std::ios::in | std::ios::out | std::ios::binary);
+  write_state(v2, sys);
+  std::string bytes = v2.str();
+  const std::size_t nc = sys.contacts().size(), n = sys.particles().size();
+  const std::size_t books_at = bytes.size() - (sizeof(uint64_t) + n * sizeof(ChannelEnergy));
+  std::string loads(sizeof(uint64_t) + nc * sizeof(ContactLoad), '\0');
+  const uint64_t count = nc;
+  std::memcpy(loads.data(), &count, sizeof count);
+  bytes.insert(books_at, loads);
+  const uint32_t version = 1;
+  std::memcpy(bytes.data() + 8, &version, sizeof version);  // after the 8-byte magic
+  std::stringstream v1(bytes, std::ios::in | std::ios::binary);
+  const System back = read_state(v1);
+  expect_bitwise_equal(sys, back);
+}
+
 TEST(Restart, RejectsCorruptState) {
   // read_state names what is wrong instead of reading garbage.
   ScopedThreads one(1);

@@ -9,7 +9,6 @@ System make_system(Aggregate agg, const ContactParams& params, double dt) {
   System sys(params, dt, agg.box);
   sys.particles() = std::move(agg.particles);
   sys.contacts() = std::move(agg.contacts);
-  sys.contacts().load.assign(sys.contacts().size(), ContactLoad{});
   sys.contacts().dissipated.assign(sys.contacts().size(), ChannelEnergy{});
   sys.initialize();
   return sys;
@@ -96,7 +95,6 @@ void keep_particles(Aggregate& agg, const std::vector<std::size_t>& keep) {
     c.add(static_cast<int32_t>(new_index[i]), static_cast<int32_t>(new_index[j]), agg.contacts.state[k],
           agg.contacts.shift[k]);
     c.dissipated.back() = agg.contacts.dissipated[k];
-    c.load.back() = agg.contacts.load[k];
   }
   agg.particles = std::move(q);
   agg.contacts = std::move(c);

@@ -48,7 +48,7 @@ void write_state(std::ostream& out, const System& sys) {
   put_vec(out, p.x); put_vec(out, p.v); put_vec(out, p.omega); put_vec(out, p.force); put_vec(out, p.torque);
   put_vec(out, p.id); put_vec(out, p.body);
   const ContactTable& c = sys.contacts();
-  put_vec(out, c.pair); put_vec(out, c.state); put_vec(out, c.shift); put_vec(out, c.dissipated); put_vec(out, c.load);
+  put_vec(out, c.pair); put_vec(out, c.state); put_vec(out, c.shift); put_vec(out, c.dissipated);
   put_vec(out, sys.particle_books());
 }
 
@@ -80,10 +80,14 @@ System read_state(std::istream& in) {
     throw std::runtime_error("inconsistent particle arrays in state");
   ContactTable& c = sys.contacts();
   get_vec(in, c.pair, "contacts"); get_vec(in, c.state, "contact state"); get_vec(in, c.shift, "contact shift");
-  get_vec(in, c.dissipated, "contact books"); get_vec(in, c.load, "contact loads");
+  get_vec(in, c.dissipated, "contact books");
+  if (version < 2) {  // version 1 stored the contacts' latest loads, which nothing reads
+    std::vector<ContactLoad> unused;
+    get_vec(in, unused, "contact loads");
+  }
   get_vec(in, sys.particle_books(), "monomer books");
   const std::size_t nc = c.pair.size();
-  if (c.state.size() != nc || c.shift.size() != nc || c.dissipated.size() != nc || c.load.size() != nc)
+  if (c.state.size() != nc || c.shift.size() != nc || c.dissipated.size() != nc)
     throw std::runtime_error("inconsistent contact arrays in state");
   for (const auto& pr : c.pair)
     if (pr[0] < 0 || pr[1] < 0 || static_cast<std::size_t>(pr[0]) >= n || static_cast<std::size_t>(pr[1]) >= n)

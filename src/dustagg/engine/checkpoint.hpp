@@ -8,7 +8,8 @@
 
 namespace dustagg {
 
-inline constexpr uint32_t kStateFormatVersion = 1;
+// 2: contact loads no longer stored (they follow from the state); version 1 files still read.
+inline constexpr uint32_t kStateFormatVersion = 2;
 
 void write_state(std::ostream& out, const System& sys);
 // Throws std::runtime_error with a message naming what is wrong (truncated, bad magic, version).

@@ -15,14 +15,12 @@ struct ContactTable {
   std::vector<ContactState> state;           // pointers, previous normal, twist angle
   std::vector<ImageShift> shift;             // r_ij = x_i - x_j - L s_ij
   std::vector<ChannelEnergy> dissipated;     // cumulative dissipation booked in this contact
-  std::vector<ContactLoad> load;             // force/torques: filled on request by
-                                             // System::update_contact_loads(), not by each step
 
   std::size_t size() const { return pair.size(); }
   void add(int32_t i, int32_t j, const ContactState& s, const ImageShift& sh = {0, 0, 0}) {
-    pair.push_back({i, j}); state.push_back(s); shift.push_back(sh); dissipated.emplace_back(); load.emplace_back();
+    pair.push_back({i, j}); state.push_back(s); shift.push_back(sh); dissipated.emplace_back();
   }
-  void clear() { pair.clear(); state.clear(); shift.clear(); dissipated.clear(); load.clear(); }
+  void clear() { pair.clear(); state.clear(); shift.clear(); dissipated.clear(); }
 };
 
 }  // namespace dustagg

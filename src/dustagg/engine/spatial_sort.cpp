@@ -80,7 +80,7 @@ void reorder_particles(Particles& p, ContactTable& c, const std::vector<uint32_t
     for (std::size_t k = 0; k < nc; ++k) out[k] = v[corder[k]];
     v = std::move(out);
   };
-  permute_c(c.pair); permute_c(c.state); permute_c(c.shift); permute_c(c.dissipated); permute_c(c.load);
+  permute_c(c.pair); permute_c(c.state); permute_c(c.shift); permute_c(c.dissipated);
 }
 
 void sort_spatially(Particles& p, ContactTable& c, double cell) {

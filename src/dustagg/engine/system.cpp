@@ -494,7 +494,6 @@ void System::apply_events(double dt_twist, int nparts) {
       }
       const auto c = static_cast<uint32_t>(contacts_.size());
       contacts_.add(cand.i, cand.j, s, cand.s);
-      contacts_.load.back() = load;
       contacts_.dissipated.back() = dis;
       add_load(static_cast<std::size_t>(cand.i), static_cast<std::size_t>(cand.j), load);
       bonded_[cand.entry] = 1;
@@ -535,12 +534,11 @@ void System::remove_contact(std::size_t c) {
     contacts_.state[c] = contacts_.state[last];
     contacts_.shift[c] = contacts_.shift[last];
     contacts_.dissipated[c] = contacts_.dissipated[last];
-    contacts_.load[c] = contacts_.load[last];
     adjacency_renumber(contacts_.pair[c][0], cl << 1, cc << 1);
     adjacency_renumber(contacts_.pair[c][1], (cl << 1) | 1u, (cc << 1) | 1u);
   }
   contacts_.pair.pop_back(); contacts_.state.pop_back(); contacts_.shift.pop_back();
-  contacts_.dissipated.pop_back(); contacts_.load.pop_back();
+  contacts_.dissipated.pop_back();
 }
 
 // Appends to a row that has room (the caller checks); entries arrive in ascending order.
@@ -599,13 +597,12 @@ void System::sort_contacts() {
   std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key(a) < key(b); });
   ContactTable sorted;
   sorted.pair.reserve(nc); sorted.state.reserve(nc); sorted.shift.reserve(nc);
-  sorted.dissipated.reserve(nc); sorted.load.reserve(nc);
+  sorted.dissipated.reserve(nc);
   for (const uint32_t c : order) {
     sorted.pair.push_back(contacts_.pair[c]);
     sorted.state.push_back(contacts_.state[c]);
     sorted.shift.push_back(contacts_.shift[c]);
     sorted.dissipated.push_back(contacts_.dissipated[c]);
-    sorted.load.push_back(contacts_.load[c]);
   }
   contacts_ = std::move(sorted);
   if (particles_.size() > 0) rebuild_adjacency();
@@ -751,13 +748,6 @@ ContactLoad System::current_load(std::size_t c) const {
   if (box_.periodic) k.v_rel_half -= box_.Ldot * Vec3(sh[0], sh[1], sh[2]);
   const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
   return evaluate_contact_kernel<true>(params_, g, 1.0 / g.d, fn, k, 0.0, s, dis);
-}
-
-void System::update_contact_loads() {
-  const std::size_t nc = contacts_.size();
-  contacts_.load.resize(nc);
-#pragma omp parallel for schedule(static) if (nc > kParallelMin)
-  for (std::size_t c = 0; c < nc; ++c) contacts_.load[c] = current_load(c);
 }
 
 double System::virial_pressure() const {

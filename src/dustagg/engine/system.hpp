@@ -72,10 +72,8 @@ class System {
   Vec3 total_angular_momentum() const;
   // Virial pressure (PHYSICS.md 6.4) for a periodic cell; code units F_c / delta_c^2.
   double virial_pressure() const;
-  // contacts().load is not written by step() (it would double the contact loop's memory traffic;
-  // the loads go straight into the particles' forces). This fills it with each contact's force and
-  // torques at the current state; current_load(c) gives one of them.
-  void update_contact_loads();
+  // The force and torques of contact c at the current state (step() does not keep them per
+  // contact: they go straight into the particles' sums, and storing them would cost 72 B a contact).
   ContactLoad current_load(std::size_t c) const;
 
   // For checkpoints: restores the books and the clock exactly.

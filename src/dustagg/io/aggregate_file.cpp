@@ -139,7 +139,7 @@ AggregateFile read_aggregate_file(const std::string& path) {
     const std::size_t n = h.at("monomers").get<std::size_t>(), nc = h.at("contacts").get<std::size_t>();
     f.agg.particles.resize(n);
     f.agg.contacts.pair.resize(nc); f.agg.contacts.state.resize(nc); f.agg.contacts.shift.resize(nc);
-    f.agg.contacts.dissipated.resize(nc); f.agg.contacts.load.assign(nc, ContactLoad{});
+    f.agg.contacts.dissipated.resize(nc);
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
