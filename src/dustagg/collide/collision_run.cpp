@@ -16,7 +16,6 @@
 #include "dustagg/collide/phases.hpp"
 #include "dustagg/collide/two_body.hpp"
 #include "dustagg/engine/checkpoint.hpp"
-#include "dustagg/engine/spatial_sort.hpp"
 #include "dustagg/io/atomic_file.hpp"
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/manifest.hpp"
@@ -248,9 +247,6 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     tb.impact_parameter = cfg.impact_parameter_r1 * mc.r1;
     Aggregate both = place_two_bodies(std::move(a), std::move(b), tb, mc.r1);
     for (auto& w : both.particles.omega) w = {};
-    // Morton order: neighbours in space get neighbouring indices (the contact pass gathers by
-    // index; docs/performance.md measures the gain). Outputs name monomers by id, not by index.
-    sort_spatially(both.particles, both.contacts, 2 * mc.r1);
     ContactParams params = ContactParams::from(mc);
     params.damping = 0;  // no damping in collisions (PHYSICS.md 4)
     sys = make_system(std::move(both), params, cfg.dt);
