@@ -45,7 +45,7 @@ mkdir -p "$work"
 n=$(grep -vc '^#' "$work/pos.txt")
 echo "# same input: $n monomers ($work/pos.txt); $(nproc) cores; load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo "# $(date -u +%FT%TZ) $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
-echo "# dustagg $("$bin" --version 2>/dev/null | head -1); LAMMPS $(lmp -h 2>/dev/null | grep -m1 -o "[0-9]* [A-Z][a-z]* 20[0-9]*" || echo "(version unknown)")"
+echo "# dustagg $("$bin" --version 2>/dev/null | head -1); LAMMPS $(lmp -h 2>/dev/null | grep -m1 -o "[0-9]* [A-Z][a-z]* 20[0-9]*"; true)"
 
 ours=() theirs=()
 for rep in $(seq 1 "$repeats"); do

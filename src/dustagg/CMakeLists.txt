@@ -1,11 +1,13 @@
 file(GLOB DUSTAGG_CORE_SOURCES CONFIGURE_DEPENDS
      physics/*.cpp engine/*.cpp build/*.cpp collide/*.cpp study/*.cpp io/*.cpp)
 add_library(dustagg_core STATIC ${DUSTAGG_CORE_SOURCES})
+add_dependencies(dustagg_core dustagg_version)
 target_include_directories(dustagg_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(dustagg_core PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt PkgConfig::TOMLPP
                       MPI::MPI_CXX SQLite::SQLite3)
 
 file(GLOB DUSTAGG_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(dustagg ${DUSTAGG_CLI_SOURCES})
+add_dependencies(dustagg dustagg_version)
 target_link_libraries(dustagg PRIVATE dustagg_core CLI11::CLI11)
 target_compile_definitions(dustagg PRIVATE DUSTAGG_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")
