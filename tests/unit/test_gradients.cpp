@@ -139,3 +139,28 @@ TEST(ContactGradients, NoNetTorque) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace dustagg;
+
+TEST(PointerCorrections, NothingToCorrectAtTheThresholdItself) {
+  // A contact re-evaluated right after its correction can have |zeta|^2 above zeta_crit^2 by an
+  // ulp while sqrt(|zeta|^2) rounds to zeta_crit: the excess is then exactly zero and its
+  // direction 0/0. The corrections must leave the pointers alone (this made the virial pressure
+  // of a compression NaN now and then).
+  const Vec3 n1{0.6, 0.8, 0.0}, n2{-0.6, 0.8, 0.0}, v{1e-3, 0.0, 0.0};
+  const double crit = 1e-3, r1 = 1.0;
+  Vec3 a = n1, b = n2;
+  sliding::correct(a, b, v, crit, crit, r1);
+  EXPECT_TRUE(a == n1 && b == n2);
+  rolling::correct(a, b, v, crit, crit, r1);
+  EXPECT_TRUE(a == n1 && b == n2);
+  // Just above the threshold they do move the pointers, and keep them finite and unit.
+  sliding::correct(a, b, 1.5 * v, 1.5 * crit, crit, r1);
+  EXPECT_FALSE(a == n1);
+  EXPECT_NEAR(norm(a), 1.0, 1e-15);
+  EXPECT_NEAR(norm(b), 1.0, 1e-15);
+}
+
+}  // namespace

@@ -11,6 +11,7 @@ inline double energy(double k_r, const Vec3& xi) { return 0.5 * k_r * norm2(xi);
 // Shifts both pointers by Delta / (2R) = Delta / r1 so that |xi| returns to xi_crit; leaves
 // n1 - n2 (sliding) unchanged to first order. Call only when |xi| > xi_crit.
 inline void correct(Vec3& n1, Vec3& n2, const Vec3& xi, double xi_norm, double xi_crit, double r1) {
+  if (!(xi_norm > xi_crit)) return;  // see sliding::correct: no 0/0 direction at the threshold
   const Vec3 excess = (1.0 - xi_crit / xi_norm) * xi;
   const Vec3 dhat = excess / norm(excess);
   const double a1 = sliding::shift_factor(n1, dhat), a2 = sliding::shift_factor(n2, dhat);

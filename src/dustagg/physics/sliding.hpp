@@ -16,8 +16,11 @@ inline double shift_factor(const Vec3& n, const Vec3& dhat) {
 }
 
 // Moves the pointers so that |zeta| returns to zeta_crit; leaves n1 + n2 (rolling) unchanged to
-// first order. Call only when |zeta| > zeta_crit.
+// first order. Does nothing unless zeta_norm > zeta_crit: |zeta|^2 can exceed zeta_crit^2 by an ulp
+// while sqrt rounds to zeta_crit (a contact just corrected, re-evaluated), and the excess would
+// then be the zero vector, its direction 0/0.
 inline void correct(Vec3& n1, Vec3& n2, const Vec3& zeta, double zeta_norm, double zeta_crit, double r1) {
+  if (!(zeta_norm > zeta_crit)) return;
   const Vec3 excess = (1.0 - zeta_crit / zeta_norm) * zeta;
   const Vec3 dhat = excess / norm(excess);
   const double a1 = shift_factor(n1, dhat), a2 = shift_factor(n2, dhat);
