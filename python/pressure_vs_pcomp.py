@@ -25,9 +25,12 @@ def load(path):
 
 
 def binned(rows, phis, half):
+    # Rows whose pressure is not finite are left out and counted: logs written before commit
+    # "Pointer corrections do nothing at the threshold itself" carry a NaN virial pressure now
+    # and then (a diagnostic-only defect; the dynamics was unaffected).
     out = []
     for p in phis:
-        sel = [r for r in rows if abs(r["phi"] - p) < half]
+        sel = [r for r in rows if abs(r["phi"] - p) < half and math.isfinite(r["pressure_Pa"])]
         if not sel:
             out.append(None)
             continue
@@ -55,6 +58,9 @@ def main(argv):
     a = ap.parse_args(argv)
     phis = [float(x) for x in a.phi.split(",")]
     rows = load(a.log)
+    bad = sum(1 for r in rows if not math.isfinite(r["pressure_Pa"]))
+    if bad:
+        print(f"# {bad} of {len(rows)} rows with a non-finite pressure left out", file=sys.stderr)
     res = binned(rows, phis, a.half_width)
     other = binned(load(a.compare), phis, a.half_width) if a.compare else None
     head = "| phi | P (Pa) | P_comp (Pa) | P/P_comp | z | 2+9.38 phi^1.62 |"
