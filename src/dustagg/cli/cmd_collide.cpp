@@ -1,8 +1,10 @@
 #include <fmt/core.h>
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 
 #include "dustagg/cli/commands.hpp"
@@ -17,6 +19,22 @@ namespace dustagg::cli {
 namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop.store(true); }
+}  // namespace
+
+namespace {
+// The timing breakdown of the run (summary.json's timing_s), on stderr beside the progress line.
+void print_timing_breakdown(const std::string& summary_path) {
+  std::ifstream in(summary_path);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("timing_s")) return;
+  const auto& t = j["timing_s"];
+  double total = 0;
+  for (const char* k : {"neighbor", "contacts", "integration", "analysis", "output"}) total += t.value(k, 0.0);
+  if (!(total > 0)) return;
+  auto part = [&](const char* k) { return fmt::format("{:.3g} s ({:.0f}%)", t.value(k, 0.0), 100 * t.value(k, 0.0) / total); };
+  fmt::print(stderr, "time: neighbour {}, contacts {}, integration {}, analysis {}, output {}\n", part("neighbor"),
+             part("contacts"), part("integration"), part("analysis"), part("output"));
+}
 }  // namespace
 
 void add_collide_command(CLI::App& app) {
@@ -77,7 +95,8 @@ void add_collide_command(CLI::App& app) {
     std::signal(SIGTERM, on_stop_signal);
     const RunStatus st = run_collision(a->cfg, in, a->out, g_stop);
     if (st == RunStatus::Interrupted) std::exit(130);
-    fmt::print("{}\n", (fs::path(a->out) / "summary.json").string());
+    print_timing_breakdown(summary.string());
+    fmt::print("{}\n", summary.string());
   });
 }
 
