@@ -92,36 +92,30 @@ std::vector<double> overlaps(std::size_t n) {
   return d;
 }
 
-void BM_JkrFast(benchmark::State& st) {
+// Sums F_n over the overlaps with the given inversion (the sum keeps the work from being dropped).
+template <class ForceOfDelta>
+void time_jkr(benchmark::State& st, ForceOfDelta force) {
   const std::vector<double> d = overlaps(4096);
   for (auto _ : st) {
     double acc = 0;
-    for (double x : d) acc += jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(x));
+    for (double x : d) acc += force(x);
     benchmark::DoNotOptimize(acc);
   }
   st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(d.size()));
+}
+
+void BM_JkrFast(benchmark::State& st) {
+  time_jkr(st, [](double x) { return jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(x)); });
 }
 BENCHMARK(BM_JkrFast);
 
 void BM_JkrClosedForm(benchmark::State& st) {
-  const std::vector<double> d = overlaps(4096);
-  for (auto _ : st) {
-    double acc = 0;
-    for (double x : d) acc += jkr::force_of_alpha(jkr::alpha_of_delta_closed(x));
-    benchmark::DoNotOptimize(acc);
-  }
-  st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(d.size()));
+  time_jkr(st, [](double x) { return jkr::force_of_alpha(jkr::alpha_of_delta_closed(x)); });
 }
 BENCHMARK(BM_JkrClosedForm);
 
 void BM_JkrNewton(benchmark::State& st) {
-  const std::vector<double> d = overlaps(4096);
-  for (auto _ : st) {
-    double acc = 0;
-    for (double x : d) acc += jkr::force_of_alpha(jkr::alpha_of_delta_newton(x));
-    benchmark::DoNotOptimize(acc);
-  }
-  st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(d.size()));
+  time_jkr(st, [](double x) { return jkr::force_of_alpha(jkr::alpha_of_delta_newton(x)); });
 }
 BENCHMARK(BM_JkrNewton);
 
@@ -132,26 +126,21 @@ std::vector<Vec3> small_rotations(std::size_t n) {
   return t;
 }
 
-void BM_RotationMatrixStep(benchmark::State& st) {
+template <class RotationOf>
+void time_rotation(benchmark::State& st, RotationOf rotation) {
   const std::vector<Vec3> t = small_rotations(4096);
   std::vector<Mat3> out(t.size());
   for (auto _ : st) {
-    for (std::size_t k = 0; k < t.size(); ++k) out[k] = rotation_matrix_step(t[k]);
+    for (std::size_t k = 0; k < t.size(); ++k) out[k] = rotation(t[k]);
     benchmark::DoNotOptimize(out.data());
   }
   st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(t.size()));
 }
+
+void BM_RotationMatrixStep(benchmark::State& st) { time_rotation(st, [](const Vec3& t) { return rotation_matrix_step(t); }); }
 BENCHMARK(BM_RotationMatrixStep);
 
-void BM_RotationMatrixRodrigues(benchmark::State& st) {
-  const std::vector<Vec3> t = small_rotations(4096);
-  std::vector<Mat3> out(t.size());
-  for (auto _ : st) {
-    for (std::size_t k = 0; k < t.size(); ++k) out[k] = rotation_matrix(t[k]);
-    benchmark::DoNotOptimize(out.data());
-  }
-  st.SetItemsProcessed(st.iterations() * static_cast<int64_t>(t.size()));
-}
+void BM_RotationMatrixRodrigues(benchmark::State& st) { time_rotation(st, [](const Vec3& t) { return rotation_matrix(t); }); }
 BENCHMARK(BM_RotationMatrixRodrigues);
 
 // Whole engine steps of the bench collision (two bodies of range(0) monomers), one thread.

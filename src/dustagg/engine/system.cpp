@@ -1,9 +1,9 @@
 // GCC's basic-block (SLP) vectoriser packs the Vec3 arithmetic of the contact loop into shuffles
 // that cost more than they save (about 10% of the step on x86-64); the loop vectoriser stays on.
-// -fno-math-errno (std::sqrt without the errno branch) and -fno-trapping-math (selects may be
-// evaluated on all lanes) let the loops over contact lanes vectorise; neither changes a result.
+// (-fno-math-errno and -fno-trapping-math, which the lane loops need, are set for the whole
+// project in CMakeLists.txt: here they did not reach the inlined header code.)
 #if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC optimize("no-tree-slp-vectorize", "no-math-errno", "no-trapping-math")
+#pragma GCC optimize("no-tree-slp-vectorize")
 #endif
 #include "dustagg/engine/system.hpp"
 
