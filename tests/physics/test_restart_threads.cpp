@@ -146,6 +146,26 @@ TEST(Threads, ResultsDoNotDependOnThreadCount) {
   expect_bitwise_equal(one, two);
 }
 
+TEST(Threads, ContactOrderRestoredOnScheduleWithoutThreadDependence) {
+  // Removals and creations put the table out of particle order; step() restores it every
+  // kContactSortInterval steps. Across that step the two thread counts must still agree bit for bit.
+  auto run_with = [](int threads, int64_t steps) {
+    ScopedThreads t(threads);
+    System sys = collision(0.1);
+    sys.set_parallel_min(0);
+    sys.run(steps);
+    return sys;
+  };
+  const int64_t k = System::kContactSortInterval;
+  const System before = run_with(1, k - 1);
+  ASSERT_GT(before.counters().contacts_made, 0);
+  ASSERT_FALSE(before.contacts_sorted()) << "the scenario must disorder the table, or this tests nothing";
+  const System one = run_with(1, k + 1);
+  const System two = run_with(2, k + 1);
+  EXPECT_TRUE(one.contacts_sorted());
+  expect_bitwise_equal(one, two);
+}
+
 TEST(Threads, PeriodicDampedCompressionDoesNotDependOnThreadCount) {
   // The compression path (periodic minimum images, moving boundaries, relaxation damping): a BCCA
   // in its periodic cell squeezed against its own images, on 1 and 2 threads, forced parallel.

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "dustagg/engine/spatial_sort.hpp"
+
 namespace dustagg {
 
 System make_system(Aggregate agg, const ContactParams& params, double dt) {
@@ -13,6 +15,8 @@ System make_system(Aggregate agg, const ContactParams& params, double dt) {
   sys.initialize();
   return sys;
 }
+
+void sort_for_locality(Aggregate& agg, double r1) { sort_spatially(agg.particles, agg.contacts, 2 * r1); }
 
 Aggregate extract_aggregate(const System& sys) {
   Aggregate a;

@@ -28,6 +28,12 @@ Vec3 center_of_mass(const Particles& p);
 // all lab-frame contact pointers turn together (PHYSICS.md 2.4, A26).
 void rotate_rigidly(Aggregate& agg, const Vec3& rotation);
 void translate(Aggregate& agg, const Vec3& offset);
+// Puts the monomers in Morton order (bins of 2 r1) and the contacts in ascending order of their
+// first monomer, so that each thread's contacts touch mostly its own monomers (few border loads,
+// engine/system.cpp) and gathers hit the cache. Cut spheres come out in tile-copy order, where a
+// monomer's neighbours are scattered over the whole index range: two threads then ran the
+// relaxation three times slower than one. Ids travel with the monomers.
+void sort_for_locality(Aggregate& agg, double r1);
 // Largest connected component by union-find over contacts; returns the indices kept.
 std::vector<std::size_t> component_labels(std::size_t n, const ContactTable& contacts, std::size_t* count = nullptr);
 void keep_largest_component(Aggregate& agg);

@@ -157,7 +157,7 @@ double first_image_contact_side(const Aggregate& cell, double r1) {
   return L1 > 4 * r1 ? std::min(L1, L0) : L0;
 }
 
-void compress_cell(Aggregate cell, const ContactParams& params, const CompressOptions& opt,
+StepTimers compress_cell(Aggregate cell, const ContactParams& params, const CompressOptions& opt,
                    const CompressCallbacks& cb, double start_time, int64_t start_step) {
   if (!cell.box.periodic) throw std::invalid_argument("compress_cell needs a periodic cell");
   if (!(opt.strain_rate > 0) || !(opt.dt > 0)) throw std::invalid_argument("strain rate and dt must be positive");
@@ -177,15 +177,27 @@ void compress_cell(Aggregate cell, const ContactParams& params, const CompressOp
   }
   ContactParams p = params;
   p.damping = opt.damping;
+  sort_for_locality(cell, r1);
   System sys = make_system(std::move(cell), p, opt.dt);
   sys.restore_clock(start_time, start_step);
 
   const auto log_steps = std::max<int64_t>(1, std::llround(opt.log_every / opt.dt));
   const double t_begin = sys.time();
+  auto log_row = [&] {
+    if (!cb.log) return;
+    CompressRow row;
+    {
+      ScopedTimer timer(sys.timers().analysis);
+      row = make_row(sys);
+    }
+    ScopedTimer timer(sys.timers().output);
+    cb.log(row);
+  };
   auto emit = [&](double remaining) {
-    if (cb.log) cb.log(make_row(sys));
+    log_row();
     if (cb.progress)
       cb.progress({sys.time(), cell_filling_factor(n, sys.box().L, r1), sys.box().L, remaining, sys.time() - t_begin});
+    ScopedTimer timer(sys.timers().output);
     if (cb.checkpoint) cb.checkpoint(sys);
   };
   auto remaining_time = [&](double L, std::size_t next) {
@@ -216,9 +228,11 @@ void compress_cell(Aggregate cell, const ContactParams& params, const CompressOp
         if (sys.step_count() % log_steps == 0) emit(remaining_time(L_target, next) - opt.hold_time * (h + 1) / hold_steps);
       }
     }
-    if (cb.log) cb.log(make_row(sys));
+    log_row();
+    ScopedTimer timer(sys.timers().output);
     if (cb.snapshot) cb.snapshot(targets[next], sys);
   }
+  return sys.timers();
 }
 
 }  // namespace dustagg

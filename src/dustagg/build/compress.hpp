@@ -63,8 +63,8 @@ double first_image_contact_side(const Aggregate& cell, double r1);
 std::size_t new_touching_pairs(const Aggregate& cell, double L, double r1);
 
 // Runs the compression from cell (periodic, at rest or continuing) through all targets.
-// start_time / start_step continue the clock of a resumed cell.
-void compress_cell(Aggregate cell, const ContactParams& params, const CompressOptions& opt,
+// start_time / start_step continue the clock of a resumed cell. Returns where the time went.
+StepTimers compress_cell(Aggregate cell, const ContactParams& params, const CompressOptions& opt,
                    const CompressCallbacks& cb, double start_time = 0, int64_t start_step = 0);
 
 // Tatsuuma et al. (2023) compressive strength, PHYSICS.md 6.4: E_roll / r1^3 (1/phi - 1/phi_max)^-3

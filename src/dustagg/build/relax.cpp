@@ -92,6 +92,7 @@ RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOpt
   rep.monomers_before = agg.size();
   rep.contacts_before = agg.contacts.size();
   params.damping = opt.damping;
+  sort_for_locality(agg, params.r1);
   System sys = make_system(std::move(agg), params, opt.dt);
   const auto steps_per_sample = std::max<int64_t>(1, std::llround(opt.sample_every / opt.dt));
   std::size_t last_count = sys.contacts().size();
@@ -101,7 +102,10 @@ RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOpt
     t = sys.time();
     const std::size_t count = sys.contacts().size();
     if (count != last_count) { last_count = count; last_change = t; }
-    ke = internal_kinetic_energy_per_monomer(sys);
+    {
+      ScopedTimer timer(sys.timers().analysis);
+      ke = internal_kinetic_energy_per_monomer(sys);
+    }
     if (progress) progress({t, count, ke, t - last_change});
     // A19: constant contact count for stable_time and nearly at rest, after min_time; or the cap.
     if (t >= opt.min_time && t - last_change >= opt.stable_time && ke < opt.ke_per_monomer) { rep.converged = true; break; }
@@ -109,6 +113,7 @@ RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOpt
   }
   rep.time = t;
   rep.ke_per_monomer = ke;
+  rep.timers = sys.timers();
   agg = extract_aggregate(sys);
   keep_largest_component(agg);
   remove_rigid_motion(agg, params.I1);

@@ -31,6 +31,7 @@ struct RelaxReport {
   std::size_t monomers_before = 0, monomers_after = 0;  // after = largest component kept
   std::size_t contacts_before = 0, contacts_after = 0;
   double ke_per_monomer = 0;  // at the stop (largest component, its COM frame)
+  StepTimers timers;          // where the time went (the criterion's checks count as analysis)
 };
 
 struct RelaxProgress { double time; std::size_t contacts; double ke_per_monomer; double stable_for; };

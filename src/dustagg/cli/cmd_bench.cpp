@@ -94,7 +94,7 @@ struct BenchArgs {
   long steps = 1000;
   std::size_t monomers = 10000;
   bool json = false;
-  bool sort = false;
+  bool no_sort = false;
   bool sizes = false;
   std::string size_list = "1000,10000,100000,1000000";
   std::string positions;
@@ -107,7 +107,7 @@ nlohmann::json run_bench(const BenchArgs& a) {
   const MaterialConstants c = derive_constants(Material::ice());
   BenchScenario sc;
   sc.monomers_per_body = a.monomers;
-  sc.spatial_sort = a.sort;
+  sc.spatial_sort = !a.no_sort;
   const auto tb0 = std::chrono::steady_clock::now();
   Aggregate agg = make_bench_collision(sc, c);
   const std::size_t n = agg.size();
@@ -178,7 +178,7 @@ nlohmann::json run_bench(const BenchArgs& a) {
 void print_bench(const nlohmann::json& r) {
   const double wall = r["wall_s"], n = r["monomers"];
   fmt::print("dustagg bench: {} monomers, {} steps, {} thread(s){}\n", r["monomers"].get<long>(), r["steps"].get<long>(),
-             r["threads"].get<int>(), r["spatial_sort"].get<bool>() ? " (Morton-sorted)" : "");
+             r["threads"].get<int>(), r["spatial_sort"].get<bool>() ? "" : " (not sorted)");
   fmt::print("  particle-steps/s  {:.4e}\n  steps/s           {:.1f}\n  wall              {:.3f} s (cpu {:.3f} s)\n",
              r["particle_steps_per_s"].get<double>(), r["steps_per_s"].get<double>(), wall, r["cpu_s"].get<double>());
   const auto& t = r["timing_s"];
@@ -223,7 +223,7 @@ void run_sizes(const BenchArgs& a) {
     // Each size in a child process: its peak resident memory is then its own.
     // The path itself: under popen, /proc/self/exe would name the shell.
     std::string cmd = fmt::format("'{}' bench --json --monomers {} --steps {}{}{}", self, total / 2, steps,
-                                  a.threads > 0 ? fmt::format(" --threads {}", a.threads) : "", a.sort ? " --sort" : "");
+                                  a.threads > 0 ? fmt::format(" --threads {}", a.threads) : "", a.no_sort ? " --no-sort" : "");
     FILE* pipe = popen(cmd.c_str(), "r");
     if (!pipe) throw std::runtime_error("cannot run " + cmd);
     std::string text;
@@ -255,8 +255,8 @@ void add_bench_command(CLI::App& app) {
                     ->capture_default_str();
   cmd->add_option("--monomers", a->monomers, "monomers per aggregate (the collision has twice as many)")->capture_default_str();
   cmd->add_flag("--json", a->json, "print the result as JSON");
-  cmd->add_flag("--sort", a->sort,
-                "Morton-sort the monomers first (collisions do not; measured slower here, docs/performance.md)");
+  cmd->add_flag("--no-sort", a->no_sort,
+                "keep the builders' monomer order (collisions sort each body, build/aggregate.hpp; this measures what that buys)");
   cmd->add_flag("--sizes", a->sizes, "scaling table: steps/s, particle-steps/s and peak memory per size (--size-list)");
   cmd->add_option("--size-list", a->size_list, "total monomer counts for --sizes, comma separated")->capture_default_str();
   cmd->add_option("--write-positions", a->positions,
@@ -270,7 +270,7 @@ void add_bench_command(CLI::App& app) {
       const MaterialConstants c = derive_constants(Material::ice());
       BenchScenario sc;
       sc.monomers_per_body = a->monomers;
-      sc.spatial_sort = a->sort;
+      sc.spatial_sort = !a->no_sort;
       const Aggregate agg = make_bench_collision(sc, c);
       write_positions(a->positions, agg, c);
       fmt::print(stderr, "wrote {} monomers to {}\n", agg.size(), a->positions);

@@ -28,12 +28,13 @@ void print_timing_breakdown(const std::string& summary_path) {
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded() || !j.contains("timing_s")) return;
   const auto& t = j["timing_s"];
-  double total = 0;
-  for (const char* k : {"neighbor", "contacts", "integration", "analysis", "output"}) total += t.value(k, 0.0);
-  if (!(total > 0)) return;
-  auto part = [&](const char* k) { return fmt::format("{:.3g} s ({:.0f}%)", t.value(k, 0.0), 100 * t.value(k, 0.0) / total); };
-  fmt::print(stderr, "time: neighbour {}, contacts {}, integration {}, analysis {}, output {}\n", part("neighbor"),
-             part("contacts"), part("integration"), part("analysis"), part("output"));
+  StepTimers tm;
+  tm.neighbor = t.value("neighbor", 0.0);
+  tm.contacts = t.value("contacts", 0.0);
+  tm.integration = t.value("integration", 0.0);
+  tm.analysis = t.value("analysis", 0.0);
+  tm.output = t.value("output", 0.0);
+  if (tm.total() > 0) fmt::print(stderr, "{}\n", timing_breakdown(tm));
 }
 }  // namespace
 

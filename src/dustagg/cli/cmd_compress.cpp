@@ -180,7 +180,7 @@ void add_compress_command(CLI::App& app) {
                               arakawa_coordination(phi), path), true);
       line.finish();
     };
-    compress_cell(std::move(cell), ContactParams::from(c), opt, cb, t0, step0);
+    const StepTimers timers = compress_cell(std::move(cell), ContactParams::from(c), opt, cb, t0, step0);
     line.finish();
     log.close();
     if (!log) throw InputError(part, "write failed");
@@ -188,6 +188,7 @@ void add_compress_command(CLI::App& app) {
     std::remove(ckpt.c_str());
     fmt::print("compress: {} monomers to phi {} in {:.4g} t_c ({}); log {}\n", n, fmt::join(a->phi, ","),
                t_end, format_duration(line.elapsed_s()), log_path);
+    fmt::print(stderr, "{}\n", timing_breakdown(timers));
   });
 }
 

@@ -1,5 +1,6 @@
 #include "dustagg/cli/common.hpp"
 
+#include <fmt/format.h>
 #include <omp.h>
 
 #include <cmath>
@@ -31,6 +32,13 @@ void require_positive(double x, const std::string& option) {
 
 void set_threads(int threads) {
   if (threads > 0) omp_set_num_threads(threads);
+}
+
+std::string timing_breakdown(const StepTimers& t) {
+  const double total = t.total();
+  auto part = [&](double v) { return fmt::format("{:.3g} s ({:.0f}%)", v, total > 0 ? 100 * v / total : 0.0); };
+  return fmt::format("time: neighbour {}, contacts {}, integration {}, analysis {}, output {}", part(t.neighbor),
+                     part(t.contacts), part(t.integration), part(t.analysis), part(t.output));
 }
 
 }  // namespace dustagg::cli

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "dustagg/engine/timers.hpp"
 #include "dustagg/physics/material.hpp"
 
 namespace dustagg::cli {
@@ -18,5 +19,7 @@ struct MaterialChoice {
 void require_finite(double x, const std::string& option);
 void require_positive(double x, const std::string& option);
 void set_threads(int threads);
+// "time: neighbour 1.2 s (3%), contacts ..." : where a run's time went (issue 6's breakdown).
+std::string timing_breakdown(const StepTimers& t);
 
 }  // namespace dustagg::cli

@@ -2,6 +2,8 @@
 
 #include <fmt/core.h>
 
+#include "dustagg/cli/common.hpp"
+
 namespace dustagg::cli {
 
 RelaxReport run_relaxation(Aggregate& agg, const MaterialConstants& c, const RelaxOptions& opt, const std::string& name) {
@@ -19,6 +21,7 @@ RelaxReport run_relaxation(Aggregate& agg, const MaterialConstants& c, const Rel
   fmt::print(stderr, "{} relax: {:.4g} t_c, {} (contacts {} -> {}, monomers {} -> {}), {:.1f} s\n", name, r.time,
              r.converged ? "converged" : "stopped at the cap", r.contacts_before, r.contacts_after, r.monomers_before,
              r.monomers_after, line.elapsed_s());
+  fmt::print(stderr, "{}\n", timing_breakdown(r.timers));
   return r;
 }
 

@@ -5,7 +5,6 @@
 #include "dustagg/build/cpe.hpp"
 #include "dustagg/build/random.hpp"
 #include "dustagg/collide/two_body.hpp"
-#include "dustagg/engine/spatial_sort.hpp"
 
 namespace dustagg {
 
@@ -19,11 +18,14 @@ Aggregate make_bench_collision(const BenchScenario& sc, const MaterialConstants&
   Aggregate b = build_cpe(opt, mc);
   Rng rng(20260003);
   rotate_rigidly(b, random_rotation(rng));
+  if (sc.spatial_sort) {  // as `dustagg collide` does
+    sort_for_locality(a, mc.r1);
+    sort_for_locality(b, mc.r1);
+  }
   TwoBodyOptions tb;
   tb.v_rel = sc.v_rel_m_s / mc.v_unit_m_s;
   tb.gap = sc.gap_r1 * mc.r1;
   Aggregate both = place_two_bodies(std::move(a), std::move(b), tb, mc.r1);
-  if (sc.spatial_sort) sort_spatially(both.particles, both.contacts, 2 * mc.r1);
   return both;
 }
 

@@ -12,9 +12,9 @@ struct BenchScenario {
   double phi = 0.4;
   double v_rel_m_s = 10.0;
   double gap_r1 = 0.5;
-  // Morton-sort the monomers (and the contacts) of the result (engine/spatial_sort.hpp). Off by
-  // default, as `dustagg collide` runs: on these inputs the sort measured slower (docs/performance.md).
-  bool spatial_sort = false;
+  // Sort each body for locality (build/aggregate.hpp) as `dustagg collide` does. Off only to measure
+  // what the sort buys (`dustagg bench --no-sort`).
+  bool spatial_sort = true;
 };
 
 Aggregate make_bench_collision(const BenchScenario& sc, const MaterialConstants& mc);

@@ -241,6 +241,8 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     Aggregate a = in.a.agg, b = in.b.agg;
     rotate_rigidly(a, random_rotation(rng));
     rotate_rigidly(b, random_rotation(rng));
+    sort_for_locality(a, mc.r1);  // per body: the bodies stay index ranges [0, n1), [n1, n1 + n2)
+    sort_for_locality(b, mc.r1);
     TwoBodyOptions tb;
     tb.v_rel = cfg.v_imp_m_s / mc.v_unit_m_s;
     tb.gap = cfg.gap_r1 * mc.r1;

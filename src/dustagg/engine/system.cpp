@@ -403,9 +403,13 @@ void System::sum_border_loads(int nparts) {
     const auto& more = scratch_[static_cast<std::size_t>(k)].border_loads;
     all.insert(all.end(), more.begin(), more.end());
   }
+  // Slot of each contact's load in `all`, for O(1) lookups (a binary search per adjacency entry
+  // was the serial bottleneck when many particles are border ones); reset to kNoSlot afterwards.
+  if (border_slot_.size() < contacts_.size()) border_slot_.resize(contacts_.size(), kNoSlot);
+  for (std::size_t k = 0; k < all.size(); ++k) border_slot_[all[k].contact] = static_cast<uint32_t>(k);
   auto find = [&](uint32_t c) -> const ContactLoad* {
-    auto it = std::lower_bound(all.begin(), all.end(), c, [](const BorderLoad& b, uint32_t v) { return b.contact < v; });
-    return it != all.end() && it->contact == c ? &it->load : nullptr;
+    const uint32_t k = c < border_slot_.size() ? border_slot_[c] : kNoSlot;
+    return k != kNoSlot ? &all[k].load : nullptr;
   };
   for (int k = 0; k < nparts; ++k)
     for (const uint32_t i : scratch_[static_cast<std::size_t>(k)].border) {
@@ -420,6 +424,7 @@ void System::sum_border_loads(int nparts) {
       particles_.force[i] = f;
       torque_new_[i] = m;
     }
+  for (const BorderLoad& b : all) border_slot_[b.contact] = kNoSlot;
 }
 
 void System::add_load(std::size_t i, std::size_t j, const ContactLoad& l) {
@@ -686,6 +691,16 @@ void System::step() {
   correct(true, nparts);
   ++step_;
   time_ += dt_;
+  // Each removal fills its hole with the last contact, and new contacts are appended, so the table
+  // drifts out of particle order; its threads' ranges then share more and more particles, whose
+  // loads are summed serially (sum_border_loads). Restoring the order on a fixed step schedule keeps
+  // the results independent of the thread count and a resumed run identical to an uninterrupted one.
+  if (step_ % kContactSortInterval == 0 && !contacts_sorted()) sort_contacts();
+}
+
+bool System::contacts_sorted() const {
+  auto key = [](const std::array<int32_t, 2>& p) { return std::pair<int32_t, int32_t>(std::min(p[0], p[1]), std::max(p[0], p[1])); };
+  return std::is_sorted(contacts_.pair.begin(), contacts_.pair.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
 }
 
 EnergyBooks System::energy() const {

@@ -94,6 +94,9 @@ class System {
   // function of the table. Rebuilds the adjacency. The particles are not touched (their order is
   // the callers'; see engine/spatial_sort.hpp to sort them before a System is made).
   void sort_contacts();
+  bool contacts_sorted() const;
+  // step() restores that order every this many steps (when it was lost).
+  static constexpr int64_t kContactSortInterval = 1000;
 
   // Counters of the current run, for the bench and its timing breakdown.
   struct Counters {
@@ -166,6 +169,8 @@ class System {
   std::vector<Vec3> spin_pred_;  // w^n + dt M^n / I1: the predicted spin of the twist update
   std::vector<Vec3> torque_new_;
   std::vector<uint8_t> border_;  // 1: the particle's contacts span two threads' contact ranges
+  static constexpr uint32_t kNoSlot = 0xFFFFFFFFu;
+  std::vector<uint32_t> border_slot_;  // per contact: its index in the merged border loads, or kNoSlot
   std::vector<std::size_t> contact_bounds_;  // this step's partition of the contacts among threads
   std::vector<ThreadScratch> scratch_;
   // Adjacency rows of adj_width_ entries; adj_count_[i] of them used.
