@@ -119,3 +119,25 @@ TEST(Collide, CheckpointOfAnotherRunIsRefused) {
   std::atomic<bool> go{false};
   EXPECT_THROW(run_collision(short_config(2.5), inputs_for(path), dir.string(), go), std::runtime_error);
 }
+
+TEST(Collide, RegressionPinsForAFixedCollision) {
+  // Pinned from this implementation (CPE R = 8 r1 at phi 0.5, seed 4; 3 m/s, seed 5): a change
+  // means a collision of given inputs no longer gives the same result (force law, integrator,
+  // contact order, rotations). Tolerances are far above round-off (~1e-14) and far below any
+  // physical change.
+  const std::string path = make_sphere_file("s8pin.agg", 8, 0.5, 4);
+  const fs::path dir = fresh_dir("pin");
+  std::atomic<bool> stop{false};
+  ASSERT_EQ(run_collision(short_config(3.0), inputs_for(path), dir.string(), stop), RunStatus::Finished);
+  const auto s = read_json(dir / "summary.json");
+  const auto& e = s["energy_final_J"];
+  auto near = [](double got, double pinned) { return std::abs(got - pinned) <= 1e-9 * std::abs(pinned); };
+  EXPECT_EQ(s["outcome"], "stick");
+  EXPECT_DOUBLE_EQ(s["f_gro"].get<double>(), 1.0);
+  EXPECT_PRED2(near, e["kinetic"].get<double>(), 5.13639928391e-16);
+  EXPECT_PRED2(near, e["elastic"].get<double>(), -4.0587776008e-14);
+  EXPECT_PRED2(near, e["dissipated_normal"].get<double>(), 3.71301081428e-17);
+  EXPECT_PRED2(near, e["dissipated_slide"].get<double>(), 1.4163975989e-15);
+  EXPECT_PRED2(near, e["dissipated_roll"].get<double>(), 1.19762904489e-16);
+  EXPECT_PRED2(near, e["dissipated_twist"].get<double>(), 4.87426052398e-17);
+}
