@@ -190,8 +190,21 @@ def fig_mv1(results, out):
     boot = {b["phi"]: b["m_v1_g"] for b in results.get("bootstrap", {}).get("m_v1", [])}
     err = [[max(0, mm - (boot.get(p, {}).get("lo") or mm)) for p, mm in zip(phi, m)],
            [max(0, (boot.get(p, {}).get("hi") or mm) - mm) for p, mm in zip(phi, m)]]
-    axes[0].errorbar(phi, m, yerr=err, fmt="o", capsize=3)
-    axes[1].errorbar(P, m, yerr=err, fmt="o", capsize=3)
+    nused = {pa["phi"]: pa["fit"].get("n_used") for pa in results.get("per_phi", [])}
+    fit_label = "m_v1 fit, " + ", ".join(f"phi {p}: {nused.get(p)} velocities" for p in phi) + " (bars: bootstrap over samples)"
+    axes[0].errorbar(phi, m, yerr=err, fmt="o", capsize=3, label=fit_label)
+    axes[1].errorbar(P, m, yerr=err, fmt="o", capsize=3, label=fit_label)
+    # A fit below its own grid's lower bound: some velocity column sticks above the mass at which
+    # another bounces (outcomes near the threshold are not monotonic in mass with few samples).
+    clash = [(pa["phi"], pa["P_comp_Pa"], pa["fit"]["m_v1_lower_g"]) for pa in results.get("per_phi", [])
+             if pa["fit"]["m_v1_g"] and (pa["fit"].get("m_v1_lower_g") or 0) > pa["fit"]["m_v1_g"]]
+    if clash:
+        cphi, cP, cm = zip(*clash)
+        for ax, x in zip(axes, (cphi, cP)):
+            ax.plot(x, cm, "v", color="tab:red", label="lower bound from a column that sticks throughout:\n"
+                    "outcomes not monotonic in mass (few samples)")
+    for ax in axes:
+        ax.legend(fontsize=7)
     law = results.get("m_v1_vs_phi", {})
     if law.get("k") is not None:
         g = np.linspace(min(phi) * 0.95, max(phi) * 1.05, 30)
