@@ -11,7 +11,8 @@
 #       [--end-coefficient 1660] [--full-relax] [--threads T] [--bin PATH]
 #
 # CELL.agg: a compressed periodic cell, e.g. study-inputs/cell_1_phi0.5.agg from
-# validation/prepare_study_inputs.sh. Restartable: finished spheres and collisions are skipped.
+# validation/prepare_study_inputs.sh. Restartable: finished spheres and collisions are skipped,
+# whatever settings they were made with (use a new -o DIR for other --end-coefficient/--full-relax).
 # Spheres are relaxed with --relax-fast unless --full-relax (the study's criterion) is given.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -32,7 +33,7 @@ while [[ $# -gt 0 ]]; do
     --full-relax) relax=(); shift ;;
     --threads) threads=(--threads "$2"); shift 2 ;;
     --bin) bin=$2; shift 2 ;;
-    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     -*) echo "bounce_probe.sh: error: unknown option $1" >&2; exit 2 ;;
     *) cell=$1; shift ;;
   esac
@@ -54,12 +55,17 @@ import glob, json, os, sys
 rows = []
 for f in glob.glob(os.path.join(sys.argv[1], "collide_*", "summary.json")):
     d = json.load(open(f))
-    r = d["ratios"]
-    rows.append((d["monomers"]["body1"], d["v_imp_m_per_s"], d["outcome"], d["f_gro"], r["compression_efficiency"],
-                 r["transition_efficiency"], r["stretching_dissipation_ratio"],
-                 r["K_pull_max_J"] / r["U_bind_at_max_compression_J"], d["energy_error_rel"]))
-print("| monomers per body | v (m/s) | outcome | f_gro | dU_max/K_ini | K_pull/dU_max | E_dis,pull/dU_max | K_pull/U_bind | energy error |")
-print("|---|---|---|---|---|---|---|---|---|")
+    r = d.get("ratios") or {}  # empty when the bodies never touched
+    def get(k):
+        x = r.get(k)
+        return "-" if x is None else "%.4g" % x
+    kb = r.get("K_pull_max_J"), r.get("U_bind_at_max_compression_J")
+    ratio = "%.1f" % (kb[0] / kb[1]) if kb[0] is not None and kb[1] else "-"
+    rows.append((d["monomers"]["body1"], d["v_imp_m_per_s"], d["outcome"], "%.3f" % d["f_gro"], get("compression_efficiency"),
+                 get("transition_efficiency"), get("stretching_dissipation_ratio"), ratio,
+                 "%.1e" % d["energy_error_rel"], os.path.basename(os.path.dirname(f))))
+print("| monomers per body | v (m/s) | outcome | f_gro | dU_max/K_ini | K_pull/dU_max | E_dis,pull/dU_max | K_pull/U_bind | energy error | run |")
+print("|---|---|---|---|---|---|---|---|---|---|")
 for row in sorted(rows):
-    print("| %d | %g | %s | %.3f | %.4f | %.3f | %.3f | %.1f | %.1e |" % row)
+    print("| %d | %g | %s | %s | %s | %s | %s | %s | %s | %s |" % row)
 EOF

@@ -2,10 +2,13 @@
 // speed, kill-and-resume and same-seed reproducibility of the summary.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <thread>
 
 #include "dustagg/build/cpe.hpp"
@@ -82,6 +85,38 @@ TEST(Collide, SlowCollisionSticksAndBooksClose) {
   EXPECT_TRUE(fs::exists(dir / "snapshots" / "final.vtp"));
   EXPECT_TRUE(fs::exists(dir / "monomer_dissipation.csv"));
   EXPECT_FALSE(fs::exists(dir / "checkpoint.bin"));
+  // (body, id) names each monomer of its input file, though the driver re-orders the bodies.
+  const AggregateFile input = read_aggregate_file(path);
+  std::vector<int32_t> want(input.agg.particles.id.begin(), input.agg.particles.id.end());
+  std::sort(want.begin(), want.end());
+  std::map<int, std::vector<int32_t>> ids;
+  std::map<int, std::map<int32_t, Vec3>> x0;  // initial positions (metres) by body and id
+  std::ifstream csv(dir / "monomer_dissipation.csv");
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    std::istringstream row(line);
+    std::string f[5];
+    for (auto& field : f) std::getline(row, field, ',');
+    const int body = std::stoi(f[1]);
+    ids[body].push_back(std::stoi(f[0]));
+    x0[body][std::stoi(f[0])] = {std::stod(f[2]), std::stod(f[3]), std::stod(f[4])};
+  }
+  ASSERT_EQ(ids.size(), 2u);
+  for (auto& [body, list] : ids) {
+    std::sort(list.begin(), list.end());
+    EXPECT_EQ(list, want) << "body " << body;
+  }
+  // The mapping, not just the set: distance ratios are rotation-invariant.
+  const auto& in = input.agg.particles;
+  std::map<int32_t, Vec3> by_id;
+  for (std::size_t i = 0; i < in.size(); ++i) by_id[in.id[i]] = in.x[i];
+  const int32_t a = want.front(), b = want[want.size() / 2], c = want.back();
+  const double ratio_in = norm(by_id[a] - by_id[b]) / norm(by_id[a] - by_id[c]);
+  for (int body : {1, 2}) {
+    auto& m = x0[body];
+    EXPECT_NEAR(norm(m[a] - m[b]) / norm(m[a] - m[c]), ratio_in, 1e-5) << "body " << body;
+  }
 }
 
 TEST(Collide, SameSeedSameSummaryAndResumeIsExact) {

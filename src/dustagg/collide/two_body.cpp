@@ -25,10 +25,12 @@ Aggregate place_two_bodies(Aggregate a, Aggregate b, const TwoBodyOptions& opt, 
   for (auto& v : b.particles.v) v = {-0.5 * opt.v_rel, 0, 0};
   Aggregate out;
   out.particles.reserve(a.size() + b.size());
+  // Each monomer keeps its id from its input body, so (body, id) names it in that file whatever
+  // order the bodies were put in (collisions sort them for locality).
   for (std::size_t i = 0; i < a.size(); ++i)
-    out.particles.add(a.particles.x[i], a.particles.v[i], a.particles.omega[i], 1);
+    out.particles.id[out.particles.add(a.particles.x[i], a.particles.v[i], a.particles.omega[i], 1)] = a.particles.id[i];
   for (std::size_t i = 0; i < b.size(); ++i)
-    out.particles.add(b.particles.x[i], b.particles.v[i], b.particles.omega[i], 2);
+    out.particles.id[out.particles.add(b.particles.x[i], b.particles.v[i], b.particles.omega[i], 2)] = b.particles.id[i];
   out.contacts = a.contacts;
   const auto shift = static_cast<int32_t>(a.size());
   for (std::size_t c = 0; c < b.contacts.size(); ++c) {
