@@ -33,7 +33,7 @@ while [[ $# -gt 0 ]]; do
     --full-relax) relax=(); shift ;;
     --threads) threads=(--threads "$2"); shift 2 ;;
     --bin) bin=$2; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,16p' "$0"; exit 0 ;;
     -*) echo "bounce_probe.sh: error: unknown option $1" >&2; exit 2 ;;
     *) cell=$1; shift ;;
   esac
