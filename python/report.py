@@ -102,11 +102,16 @@ def fig_coordination(d, out, study):
 
 def fig_fgro_vs_v(db, out):
     fig, ax = plt.subplots(figsize=(6, 4.2))
-    r = rows(db, "SELECT phi, radius_r1 FROM collisions GROUP BY phi, radius_r1 ORDER BY phi, radius_r1 DESC")
+    r = rows(db, "SELECT phi, radius_r1, f_gro FROM collisions")
     if not r:
         note(ax, "no collisions collected")
         return save(fig, out, "fgro_vs_v.png")
-    phi, R = r[0]["phi"], r[0]["radius_r1"]
+    # Show the (phi, R) whose outcomes vary most (where sticking turns to bouncing); ties go to the
+    # largest phi and R.
+    groups = {}
+    for d in r:
+        groups.setdefault((d["phi"], d["radius_r1"]), []).append(d["f_gro"])
+    phi, R = max(groups, key=lambda k: (float(np.var(groups[k])), k[0], k[1]))
     data = rows(db, "SELECT v_m_per_s, sample, f_gro FROM collisions WHERE phi=? AND radius_r1=? ORDER BY v_m_per_s", (phi, R))
     vs = sorted({d["v_m_per_s"] for d in data})
     for s in sorted({d["sample"] for d in data}):
