@@ -1,14 +1,21 @@
 #pragma once
 // The contact table: every live contact with its full history (PHYSICS.md 2.4-2.7), its periodic
 // image shift and its own cumulative dissipation. Stored per quantity, indexed by contact.
+#include <algorithm>
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "dustagg/engine/box.hpp"
 #include "dustagg/physics/contact_law.hpp"
 
 namespace dustagg {
+
+// The order the tables are kept in: by first, then second, of the pair's two particles (either side).
+inline std::pair<int32_t, int32_t> pair_order_key(const std::array<int32_t, 2>& p) {
+  return {std::min(p[0], p[1]), std::max(p[0], p[1])};
+}
 
 struct ContactTable {
   std::vector<std::array<int32_t, 2>> pair;  // (i, j), i < j not required

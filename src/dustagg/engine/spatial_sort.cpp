@@ -69,11 +69,8 @@ void reorder_particles(Particles& p, ContactTable& c, const std::vector<uint32_t
   for (auto& pr : c.pair) pr = {new_index[static_cast<std::size_t>(pr[0])], new_index[static_cast<std::size_t>(pr[1])]};
   std::vector<uint32_t> corder(nc);
   std::iota(corder.begin(), corder.end(), 0u);
-  auto key = [&](uint32_t k) {
-    const auto& pr = c.pair[k];
-    return std::pair<int32_t, int32_t>(std::min(pr[0], pr[1]), std::max(pr[0], pr[1]));
-  };
-  std::stable_sort(corder.begin(), corder.end(), [&](uint32_t a, uint32_t b) { return key(a) < key(b); });
+  std::stable_sort(corder.begin(), corder.end(),
+                   [&](uint32_t a, uint32_t b) { return pair_order_key(c.pair[a]) < pair_order_key(c.pair[b]); });
   auto permute_c = [&](auto& v) {
     if (v.size() != nc) return;
     std::remove_reference_t<decltype(v)> out(nc);

@@ -408,7 +408,7 @@ void System::sum_border_loads(int nparts) {
   if (border_slot_.size() < contacts_.size()) border_slot_.resize(contacts_.size(), kNoSlot);
   for (std::size_t k = 0; k < all.size(); ++k) border_slot_[all[k].contact] = static_cast<uint32_t>(k);
   auto find = [&](uint32_t c) -> const ContactLoad* {
-    const uint32_t k = c < border_slot_.size() ? border_slot_[c] : kNoSlot;
+    const uint32_t k = border_slot_[c];
     return k != kNoSlot ? &all[k].load : nullptr;
   };
   for (int k = 0; k < nparts; ++k)
@@ -595,11 +595,9 @@ void System::sort_contacts() {
   const std::size_t nc = contacts_.size();
   std::vector<uint32_t> order(nc);
   std::iota(order.begin(), order.end(), 0u);
-  auto key = [&](uint32_t c) {
-    const auto& p = contacts_.pair[c];
-    return std::pair<int32_t, int32_t>(std::min(p[0], p[1]), std::max(p[0], p[1]));
-  };
-  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key(a) < key(b); });
+  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return pair_order_key(contacts_.pair[a]) < pair_order_key(contacts_.pair[b]);
+  });
   ContactTable sorted;
   sorted.pair.reserve(nc); sorted.state.reserve(nc); sorted.shift.reserve(nc);
   sorted.dissipated.reserve(nc);
@@ -699,8 +697,8 @@ void System::step() {
 }
 
 bool System::contacts_sorted() const {
-  auto key = [](const std::array<int32_t, 2>& p) { return std::pair<int32_t, int32_t>(std::min(p[0], p[1]), std::max(p[0], p[1])); };
-  return std::is_sorted(contacts_.pair.begin(), contacts_.pair.end(), [&](const auto& a, const auto& b) { return key(a) < key(b); });
+  return std::is_sorted(contacts_.pair.begin(), contacts_.pair.end(),
+                        [](const auto& a, const auto& b) { return pair_order_key(a) < pair_order_key(b); });
 }
 
 EnergyBooks System::energy() const {
