@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "dustagg/engine/deterministic_sum.hpp"
+#include "dustagg/engine/lane_gather.hpp"
 
 namespace dustagg {
 
@@ -177,7 +178,7 @@ void System::mark_bonded() {
 
 namespace {
 // One block of contacts in structure-of-arrays form (engine-internal scratch, on the stack).
-constexpr std::size_t kBlock = 32;
+constexpr std::size_t kBlock = 16;
 struct Lanes3 {
   double x[kBlock], y[kBlock], z[kBlock];
   Vec3 get(std::size_t b) const { return {x[b], y[b], z[b]}; }
@@ -187,8 +188,7 @@ struct alignas(64) ContactBlock {
   Lanes3 n1, n2, r, dw_old, dw_pred, nc_prev, nc, f1, t1, t2;
   double rot1[9][kBlock], rot2[9][kBlock];  // this step's rotations of particles i and j
   double redo[kBlock];                       // nonzero: renormalise this lane exactly
-  double phi[kBlock], d[kBlock], inv_d[kBlock], t[kBlock], pos[kBlock], s[kBlock], fn[kBlock];
-  double coef[jkr::detail::InverseTable::kDegree + 1][kBlock];
+  double phi[kBlock], d[kBlock], inv_d[kBlock], t[kBlock], pos[kBlock], fn[kBlock];
   // Nonzero: broken, beyond the elastic limits or beyond the JKR table: the scalar path. A double,
   // not a bool: with SSE2 the compiler vectorises masks only at the width of the data.
   double slow[kBlock];
@@ -256,26 +256,28 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
     }
     // (A) gather (scalar), then rotate and renormalise the pointers (vectorised; the rare lane
     // whose norm has drifted beyond the Newton step's range is redone exactly, as in renormalized).
+    const auto first = [&](std::size_t b) { return pair[base + b][0]; };
+    const auto second = [&](std::size_t b) { return pair[base + b][1]; };
+    lanes::gather_mat3(rot, first, nb, blk.rot1);
+    lanes::gather_mat3(rot, second, nb, blk.rot2);
+    lanes::gather_difference(w, first, second, nb, blk.dw_old.x, blk.dw_old.y, blk.dw_old.z);
+    lanes::gather_difference(w_pred, first, second, nb, blk.dw_pred.x, blk.dw_pred.y, blk.dw_pred.z);
+    if constexpr (kPeriodic) {
+      for (std::size_t b = 0; b < nb; ++b) {
+        const std::size_t c = base + b;
+        ImageShift sh;
+        blk.r.set(b, box.minimum_image(x[pair[c][0]], x[pair[c][1]], sh));
+        shift[c] = sh;
+      }
+    } else {
+      lanes::gather_difference(x, first, second, nb, blk.r.x, blk.r.y, blk.r.z);  // shifts are zero (clear_shifts)
+    }
     for (std::size_t b = 0; b < nb; ++b) {
-      const std::size_t c = base + b;
-      const auto [i, j] = pair[c];
-      const ContactState& st = state[c];
-      for (int e = 0; e < 9; ++e) { blk.rot1[e][b] = rot[i].m[e]; blk.rot2[e][b] = rot[j].m[e]; }
+      const ContactState& st = state[base + b];
       blk.n1.set(b, st.n1);
       blk.n2.set(b, st.n2);
       blk.nc_prev.set(b, st.nc_prev);
       blk.phi[b] = st.phi;
-      if constexpr (kPeriodic) {
-        ImageShift sh;
-        blk.r.set(b, box.minimum_image(x[i], x[j], sh));
-        shift[c] = sh;
-      } else {
-        blk.r.set(b, x[i] - x[j]);
-        ImageShift& sh = shift[c];
-        if ((sh[0] | sh[1] | sh[2]) != 0) [[unlikely]] sh = {0, 0, 0};
-      }
-      blk.dw_old.set(b, w[i] - w[j]);
-      blk.dw_pred.set(b, w_pred[i] - w_pred[j]);
     }
     for (std::size_t b = 0; b < nb; ++b) blk.redo[b] = rotate_lane(blk.rot1, blk.n1, b) + rotate_lane(blk.rot2, blk.n2, b);
     double redo = 0;  // a max, not a sum: the reduction then vectorises without reassociation
@@ -301,17 +303,15 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
       blk.pos[b] = std::min(t, kBelowTMax) * InverseTable::kInvWidth;  // = t * kInvWidth in the table
       blk.slow[b] = static_cast<double>(d > break_d) + static_cast<double>(!(t < InverseTable::kTMax));
     }
+    // The table's coefficients are read by each lane's own (scalar) polynomial rather than copied
+    // into lanes first: copying eight doubles per contact cost more stores than the polynomial
+    // costs arithmetic. Same expression, same bits.
     for (std::size_t b = 0; b < nb; ++b) {
       int k = static_cast<int>(blk.pos[b]);
       k = (k >= 0 && k < InverseTable::kIntervals) ? k : 0;  // NaN lanes (slow anyway)
-      blk.s[b] = 2 * (blk.pos[b] - k) - 1;
       const double* c = jkr::detail::kInverse.c[k];
-      for (int m = 0; m <= InverseTable::kDegree; ++m) blk.coef[m][b] = c[m];
-    }
-    for (std::size_t b = 0; b < nb; ++b) {
-      const double sq = jkr::detail::sqrt_alpha_from_piece(blk.t[b], blk.s[b], blk.coef[0][b], blk.coef[1][b], blk.coef[2][b],
-                                                          blk.coef[3][b], blk.coef[4][b], blk.coef[5][b], blk.coef[6][b],
-                                                          blk.coef[7][b]);
+      const double sq = jkr::detail::sqrt_alpha_from_piece(blk.t[b], 2 * (blk.pos[b] - k) - 1, c[0], c[1], c[2], c[3],
+                                                          c[4], c[5], c[6], c[7]);
       blk.fn[b] = jkr::force_of_sqrt_alpha(sq);
     }
     // (C) the elastic law
@@ -642,8 +642,16 @@ void System::fill_spin_pred() {
   for (std::size_t i = 0; i < n; ++i) spin_pred_[i] = particles_.omega[i] + spin_m * particles_.torque[i];
 }
 
+// Without a periodic box no contact has an image shift; a table carried over from a periodic cell
+// may still hold some. Cleared here once, so that the contact pass need not look at them.
+void System::clear_shifts_if_open() {
+  if (box_.periodic) return;
+  std::fill(contacts_.shift.begin(), contacts_.shift.end(), ImageShift{0, 0, 0});
+}
+
 void System::initialize() {
   const std::size_t n = particles_.size();
+  clear_shifts_if_open();
   particle_books_.resize(n);
   rotation_.assign(n, Mat3{});
   fill_spin_pred();
@@ -669,6 +677,7 @@ void System::initialize() {
 
 void System::resume() {
   const std::size_t n = particles_.size();
+  clear_shifts_if_open();
   particle_books_.resize(n);
   rotation_.assign(n, Mat3{});
   fill_spin_pred();

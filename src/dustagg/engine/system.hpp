@@ -79,7 +79,7 @@ class System {
   // For checkpoints: restores the books and the clock exactly.
   void restore_clock(double time, int64_t step) { time_ = time; step_ = step; }
   void restore_books(const ChannelEnergy& broken, double created) { broken_dissipated_ = broken; created_ = created; }
-  void restore_box(const Box& b) { box_ = b; neighbors_.invalidate(); }
+  void restore_box(const Box& b) { box_ = b; neighbors_.invalidate(); clear_shifts_if_open(); }
 
   // Adjacency: the contacts of each particle, entries (contact << 1) | side, sorted by contact
   // index (the order in which its loads are summed). Fixed-width rows, kept up to date in O(1) per
@@ -125,6 +125,7 @@ class System {
   };
 
   int team_size() const;
+  void clear_shifts_if_open();
   void prepare_scratch(int nth);
   void fill_spin_pred();
   void predict(int nth);
