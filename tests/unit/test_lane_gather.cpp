@@ -69,3 +69,31 @@ TEST(LaneGather, DifferenceLanesAreTheScalarDifferencesBitForBit) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(LaneGather, ContactStatesRoundTripThroughLanesBitForBit) {
+  constexpr std::size_t kBlock = 16;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (std::size_t nb = 0; nb <= kBlock; ++nb) {
+    std::vector<dustagg::ContactState> st(nb), back(nb);
+    for (auto& s : st) s = {{u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}, {u(rng), u(rng), u(rng)}, u(rng)};
+    double l[10][kBlock] = {};
+    dustagg::lanes::gather_state(st.data(), nb, l[0], l[1], l[2], l[3], l[4], l[5], l[6], l[7], l[8], l[9]);
+    for (std::size_t b = 0; b < nb; ++b) {
+      const double want[10] = {st[b].n1.x, st[b].n1.y, st[b].n1.z, st[b].n2.x, st[b].n2.y,
+                               st[b].n2.z, st[b].nc_prev.x, st[b].nc_prev.y, st[b].nc_prev.z, st[b].phi};
+      for (int e = 0; e < 10; ++e) ASSERT_EQ(l[e][b], want[e]) << "nb " << nb << " lane " << b << " field " << e;
+    }
+    dustagg::lanes::scatter_state(back.data(), nb, l[0], l[1], l[2], l[3], l[4], l[5], l[6], l[7], l[8], l[9]);
+    for (std::size_t b = 0; b < nb; ++b) {
+      ASSERT_EQ(back[b].n1.x, st[b].n1.x); ASSERT_EQ(back[b].n1.y, st[b].n1.y); ASSERT_EQ(back[b].n1.z, st[b].n1.z);
+      ASSERT_EQ(back[b].n2.x, st[b].n2.x); ASSERT_EQ(back[b].n2.y, st[b].n2.y); ASSERT_EQ(back[b].n2.z, st[b].n2.z);
+      ASSERT_EQ(back[b].nc_prev.x, st[b].nc_prev.x); ASSERT_EQ(back[b].nc_prev.y, st[b].nc_prev.y);
+      ASSERT_EQ(back[b].nc_prev.z, st[b].nc_prev.z); ASSERT_EQ(back[b].phi, st[b].phi);
+    }
+  }
+}
+
+}  // namespace

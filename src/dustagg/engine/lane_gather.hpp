@@ -14,6 +14,7 @@
 #include <immintrin.h>
 #endif
 
+#include "dustagg/physics/contact_geometry.hpp"
 #include "dustagg/physics/vec3.hpp"
 
 namespace dustagg::lanes {
@@ -89,6 +90,96 @@ template <std::size_t kBlock, class IndexI, class IndexJ>
     ox[b] = r.x;
     oy[b] = r.y;
     oz[b] = r.z;
+  }
+}
+
+// The contact state as ten doubles in a row, n1, n2, nc_prev, phi: the vector paths below move it
+// as 4 + 4 + 2 doubles.
+static_assert(sizeof(ContactState) == 10 * sizeof(double) && alignof(ContactState) == alignof(double));
+
+// Lanes of the contact states st[0 .. nb).
+template <std::size_t kBlock>
+[[gnu::always_inline]] inline void gather_state(const ContactState* st, std::size_t nb, double (&n1x)[kBlock],
+                                                double (&n1y)[kBlock], double (&n1z)[kBlock], double (&n2x)[kBlock],
+                                                double (&n2y)[kBlock], double (&n2z)[kBlock], double (&ncx)[kBlock],
+                                                double (&ncy)[kBlock], double (&ncz)[kBlock], double (&phi)[kBlock]) {
+  std::size_t b = 0;
+#if defined(__AVX2__)
+  for (; b + 4 <= nb; b += 4) {
+    const double* s0 = &st[b].n1.x;
+    const double* s1 = &st[b + 1].n1.x;
+    const double* s2 = &st[b + 2].n1.x;
+    const double* s3 = &st[b + 3].n1.x;
+    __m256d c0, c1, c2, c3;
+    detail::transpose4(_mm256_loadu_pd(s0), _mm256_loadu_pd(s1), _mm256_loadu_pd(s2), _mm256_loadu_pd(s3), c0, c1, c2, c3);
+    _mm256_storeu_pd(&n1x[b], c0);
+    _mm256_storeu_pd(&n1y[b], c1);
+    _mm256_storeu_pd(&n1z[b], c2);
+    _mm256_storeu_pd(&n2x[b], c3);
+    detail::transpose4(_mm256_loadu_pd(s0 + 4), _mm256_loadu_pd(s1 + 4), _mm256_loadu_pd(s2 + 4), _mm256_loadu_pd(s3 + 4), c0, c1,
+                       c2, c3);
+    _mm256_storeu_pd(&n2y[b], c0);
+    _mm256_storeu_pd(&n2z[b], c1);
+    _mm256_storeu_pd(&ncx[b], c2);
+    _mm256_storeu_pd(&ncy[b], c3);
+    // (ncz, phi) of contacts 0 and 2, then of 1 and 3, as the halves of two vectors
+    const __m256d e02 = _mm256_set_m128d(_mm_loadu_pd(s2 + 8), _mm_loadu_pd(s0 + 8));
+    const __m256d e13 = _mm256_set_m128d(_mm_loadu_pd(s3 + 8), _mm_loadu_pd(s1 + 8));
+    _mm256_storeu_pd(&ncz[b], _mm256_unpacklo_pd(e02, e13));
+    _mm256_storeu_pd(&phi[b], _mm256_unpackhi_pd(e02, e13));
+  }
+#endif
+  for (; b < nb; ++b) {
+    const ContactState& s = st[b];
+    n1x[b] = s.n1.x; n1y[b] = s.n1.y; n1z[b] = s.n1.z;
+    n2x[b] = s.n2.x; n2y[b] = s.n2.y; n2z[b] = s.n2.z;
+    ncx[b] = s.nc_prev.x; ncy[b] = s.nc_prev.y; ncz[b] = s.nc_prev.z;
+    phi[b] = s.phi;
+  }
+}
+
+// The inverse: st[0 .. nb) from lanes.
+template <std::size_t kBlock>
+[[gnu::always_inline]] inline void scatter_state(ContactState* st, std::size_t nb, const double (&n1x)[kBlock],
+                                                 const double (&n1y)[kBlock], const double (&n1z)[kBlock],
+                                                 const double (&n2x)[kBlock], const double (&n2y)[kBlock],
+                                                 const double (&n2z)[kBlock], const double (&ncx)[kBlock],
+                                                 const double (&ncy)[kBlock], const double (&ncz)[kBlock],
+                                                 const double (&phi)[kBlock]) {
+  std::size_t b = 0;
+#if defined(__AVX2__)
+  for (; b + 4 <= nb; b += 4) {
+    double* s0 = &st[b].n1.x;
+    double* s1 = &st[b + 1].n1.x;
+    double* s2 = &st[b + 2].n1.x;
+    double* s3 = &st[b + 3].n1.x;
+    __m256d r0, r1, r2, r3;
+    detail::transpose4(_mm256_loadu_pd(&n1x[b]), _mm256_loadu_pd(&n1y[b]), _mm256_loadu_pd(&n1z[b]), _mm256_loadu_pd(&n2x[b]),
+                       r0, r1, r2, r3);
+    _mm256_storeu_pd(s0, r0);
+    _mm256_storeu_pd(s1, r1);
+    _mm256_storeu_pd(s2, r2);
+    _mm256_storeu_pd(s3, r3);
+    detail::transpose4(_mm256_loadu_pd(&n2y[b]), _mm256_loadu_pd(&n2z[b]), _mm256_loadu_pd(&ncx[b]), _mm256_loadu_pd(&ncy[b]),
+                       r0, r1, r2, r3);
+    _mm256_storeu_pd(s0 + 4, r0);
+    _mm256_storeu_pd(s1 + 4, r1);
+    _mm256_storeu_pd(s2 + 4, r2);
+    _mm256_storeu_pd(s3 + 4, r3);
+    const __m256d z = _mm256_loadu_pd(&ncz[b]), f = _mm256_loadu_pd(&phi[b]);
+    const __m256d e02 = _mm256_unpacklo_pd(z, f), e13 = _mm256_unpackhi_pd(z, f);  // (z0 f0 z2 f2), (z1 f1 z3 f3)
+    _mm_storeu_pd(s0 + 8, _mm256_castpd256_pd128(e02));
+    _mm_storeu_pd(s1 + 8, _mm256_castpd256_pd128(e13));
+    _mm_storeu_pd(s2 + 8, _mm256_extractf128_pd(e02, 1));
+    _mm_storeu_pd(s3 + 8, _mm256_extractf128_pd(e13, 1));
+  }
+#endif
+  for (; b < nb; ++b) {
+    ContactState& s = st[b];
+    s.n1 = {n1x[b], n1y[b], n1z[b]};
+    s.n2 = {n2x[b], n2y[b], n2z[b]};
+    s.nc_prev = {ncx[b], ncy[b], ncz[b]};
+    s.phi = phi[b];
   }
 }
 

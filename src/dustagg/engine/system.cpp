@@ -188,7 +188,7 @@ struct alignas(64) ContactBlock {
   Lanes3 n1, n2, r, dw_old, dw_pred, nc_prev, nc, f1, t1, t2;
   double rot1[9][kBlock], rot2[9][kBlock];  // this step's rotations of particles i and j
   double redo[kBlock];                       // nonzero: renormalise this lane exactly
-  double phi[kBlock], d[kBlock], inv_d[kBlock], t[kBlock], pos[kBlock], fn[kBlock];
+  double phi[kBlock], phi_new[kBlock], d[kBlock], inv_d[kBlock], t[kBlock], pos[kBlock], fn[kBlock];
   // Nonzero: broken, beyond the elastic limits or beyond the JKR table: the scalar path. A double,
   // not a bool: with SSE2 the compiler vectorises masks only at the width of the data.
   double slow[kBlock];
@@ -272,13 +272,8 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
     } else {
       lanes::gather_difference(x, first, second, nb, blk.r.x, blk.r.y, blk.r.z);  // shifts are zero (clear_shifts)
     }
-    for (std::size_t b = 0; b < nb; ++b) {
-      const ContactState& st = state[base + b];
-      blk.n1.set(b, st.n1);
-      blk.n2.set(b, st.n2);
-      blk.nc_prev.set(b, st.nc_prev);
-      blk.phi[b] = st.phi;
-    }
+    lanes::gather_state(state + base, nb, blk.n1.x, blk.n1.y, blk.n1.z, blk.n2.x, blk.n2.y, blk.n2.z, blk.nc_prev.x,
+                        blk.nc_prev.y, blk.nc_prev.z, blk.phi);
     for (std::size_t b = 0; b < nb; ++b) blk.redo[b] = rotate_lane(blk.rot1, blk.n1, b) + rotate_lane(blk.rot2, blk.n2, b);
     double redo = 0;  // a max, not a sum: the reduction then vectorises without reassociation
     for (std::size_t b = 0; b < nb; ++b) redo = std::max(redo, blk.redo[b]);
@@ -323,21 +318,24 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
       const double phi = twisting::advance(blk.phi[b], dt_twist, blk.dw_old.get(b), blk.nc_prev.get(b), blk.dw_pred.get(b), nc);
       blk.slow[b] += beyond_elastic(p, zeta, xi, phi) ? 1.0 : 0.0;
       const ContactLoad l = elastic_loads(p, nc, blk.inv_d[b], blk.fn[b], n1, n2, wv, zeta, phi);
-      blk.phi[b] = phi;
+      blk.phi_new[b] = phi;
       blk.f1.set(b, l.force1);
       blk.t1.set(b, l.torque1);
       blk.t2.set(b, l.torque2);
     }
-    // (D) scatter; scalar kernel where needed
+    // (D) the new states of all lanes (rotated pointers, this step's normal and twist), then the
+    // loads; the scalar kernel where needed, from the old normal and twist.
+    lanes::scatter_state(state + base, nb, blk.n1.x, blk.n1.y, blk.n1.z, blk.n2.x, blk.n2.y, blk.n2.z, blk.nc.x, blk.nc.y,
+                         blk.nc.z, blk.phi_new);
     for (std::size_t b = 0; b < nb; ++b) {
       const std::size_t c = base + b;
       const auto [i, j] = pair[c];
       ContactState& st = state[c];
-      st.n1 = blk.n1.get(b);
-      st.n2 = blk.n2.get(b);
       const double d = blk.d[b];
       ContactLoad l;
       if (blk.slow[b] != 0) [[unlikely]] {
+        st.nc_prev = blk.nc_prev.get(b);
+        st.phi = blk.phi[b];
         const ContactGeometry g{blk.nc.get(b), d, two_r1 - d};
         if (d > break_d) {
           // Energies stored at the moment of breaking go to their own channels (PHYSICS.md 2.9, A10).
@@ -355,8 +353,6 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
         const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
         l = evaluate_contact_kernel<kDamping>(p, g, blk.inv_d[b], fn, k, dt_twist, st, dis[c]);
       } else {
-        st.phi = blk.phi[b];
-        st.nc_prev = blk.nc.get(b);
         l = {blk.f1.get(b), blk.t1.get(b), blk.t2.get(b)};
         if constexpr (kDamping) {
           if (p.damping > 0) {
