@@ -4,6 +4,7 @@
 // pointers slip during the run (and after the restart point).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -144,6 +145,30 @@ TEST(Threads, ResultsDoNotDependOnThreadCount) {
   ASSERT_GT(one.created_energy(), 0.0);
   const System two = run_with(2);
   expect_bitwise_equal(one, two);
+}
+
+TEST(Run, FusedStepsEqualSingleStepsBitForBit) {
+  // run(n) fuses each step's corrector into the next step's predictor; step() n times does not.
+  // Across contact creation, slips and the contact-order restoration (kContactSortInterval), on
+  // one and on two threads, the two must agree bit for bit, and so must runs split into chunks.
+  const int64_t n = System::kContactSortInterval + 7;
+  for (const int threads : {1, 2}) {
+    ScopedThreads t(threads);
+    System fused = collision(0.1), single = collision(0.1), chunked = collision(0.1);
+    for (System* s : {&fused, &single, &chunked}) s->set_parallel_min(0);
+    fused.run(n);
+    for (int64_t k = 0; k < n; ++k) single.step();
+    for (int64_t done = 0, chunk = 1; done < n; chunk = 2 * chunk + 1) {
+      const int64_t c = std::min(chunk, n - done);
+      chunked.run(c);
+      done += c;
+    }
+    chunked.run(0);  // a no-op
+    ASSERT_GT(single.counters().contacts_made, 0);
+    ASSERT_GT(single.energy().dissipated.roll, 0.0);
+    expect_bitwise_equal(fused, single);
+    expect_bitwise_equal(chunked, single);
+  }
 }
 
 TEST(Threads, ContactOrderRestoredOnScheduleWithoutThreadDependence) {

@@ -108,14 +108,22 @@ void System::mark_border(std::size_t lo, std::size_t hi, int nparts, ThreadScrat
 
 // Velocity-Verlet predictor (PHYSICS.md 3.1 step 1), the periodic wrap, the largest displacement
 // since the last neighbour-list build, and the border flags, in one pass over the particles.
+// kCorrectFirst: the previous step's corrector (see correct()) runs on each particle just before,
+// in the same pass: the pass is bound by memory bandwidth on two threads, and fused it reads and
+// writes each particle's state once instead of twice. Per particle the operations and their order
+// are those of correct() then predict(), so the results are the same bits.
+template <bool kCorrectFirst>
 void System::predict(int nparts) {
   ScopedTimer t(timers_.integration);
+  if constexpr (kCorrectFirst) std::swap(particles_.torque, torque_new_);  // see correct()
+  const Vec3* m_old = torque_new_.data();  // kCorrectFirst: the previous step's M^n after the swap
+  const double spin_c = 0.5 * dt_ * (1.0 / params_.I1);
   const std::size_t n = particles_.size();
   const double dt = dt_, inv_I = 1.0 / params_.I1;
   const double hdt = 0.5 * dt, rot_m = 0.5 * dt * dt * inv_I;
   Vec3* x = particles_.x.data();
   Vec3* v = particles_.v.data();
-  const Vec3* w = particles_.omega.data();
+  Vec3* w = particles_.omega.data();
   Vec3* f = particles_.force.data();
   const Vec3* m = particles_.torque.data();
   Vec3* m_new = torque_new_.data();
@@ -129,6 +137,10 @@ void System::predict(int nparts) {
     const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
     double max2 = 0;
     for (std::size_t i = lo; i < hi; ++i) {
+      if constexpr (kCorrectFirst) {
+        v[i] += hdt * f[i];
+        w[i] += spin_c * (m_old[i] + m[i]);
+      }
       Vec3 vh = v[i] + hdt * f[i];
       Vec3 xi = x[i] + dt * vh;
       rot[i] = rotation_matrix_step(dt * w[i] + rot_m * m[i]);
@@ -244,7 +256,7 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
   for (std::size_t base = lo; base < hi; base += kBlock) {
     const std::size_t nb = std::min(kBlock, hi - base);
     // Prefetch the particle data of the next block (gathers by index miss the cache otherwise).
-    for (std::size_t c = base + kBlock, e = std::min(base + 2 * kBlock, hi); c < e; ++c) {
+    for (std::size_t c = base + 2 * kBlock, e = std::min(base + 3 * kBlock, hi); c < e; ++c) {
       const int32_t j = pair[c][1];
       __builtin_prefetch(&rot[j]);
       __builtin_prefetch(reinterpret_cast<const char*>(&rot[j]) + 64);
@@ -609,23 +621,25 @@ void System::sort_contacts() {
 
 // Velocity-Verlet corrector (PHYSICS.md 3.1 step 4) with the forces summed during the contact
 // phase: v^{n+1} = v^{n+1/2} + dt/2 F^{n+1}, w^{n+1} = w^n + dt/(2 I1) (M^n + M^{n+1}).
+// Velocity-Verlet corrector (PHYSICS.md 3.1 step 4). M^{n+1} becomes the torque by swapping the
+// two torque arrays rather than by a copy (one stream less); M^n, in torque_new_ afterwards, is
+// read once more and then cleared by the next predict().
 void System::correct(bool correct_velocities, int nparts) {
   ScopedTimer t(timers_.integration);
+  std::swap(particles_.torque, torque_new_);
+  if (!correct_velocities) return;
   const std::size_t n = particles_.size();
   const double half_dt = 0.5 * dt_, spin_c = half_dt * (1.0 / params_.I1);
   Vec3* v = particles_.v.data();
   Vec3* w = particles_.omega.data();
   const Vec3* f = particles_.force.data();
-  Vec3* torque = particles_.torque.data();
-  const Vec3* m_new = torque_new_.data();
+  const Vec3* m_old = torque_new_.data();
+  const Vec3* m_new = particles_.torque.data();
   on_parts(nparts, [&](int k) {
     const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
     for (std::size_t i = lo; i < hi; ++i) {
-      if (correct_velocities) {
-        v[i] += half_dt * f[i];
-        w[i] += spin_c * (torque[i] + m_new[i]);
-      }
-      torque[i] = m_new[i];
+      v[i] += half_dt * f[i];
+      w[i] += spin_c * (m_old[i] + m_new[i]);
     }
   });
 }
@@ -683,22 +697,36 @@ void System::resume() {
   rebuild_adjacency();
 }
 
-void System::step() {
+void System::step() { run(1); }
+
+// Steps of run(): predict, contacts, [correct + predict fused], contacts, ..., correct. The
+// contact-order restoration between the contact phase and the corrector touches no particle data,
+// so the sequence is step() repeated, bit for bit.
+void System::run(int64_t nsteps) {
+  if (nsteps <= 0) return;
   const std::size_t n = particles_.size();
   if (rotation_.size() != n) throw std::logic_error("System::step before initialize");
   const int nparts = team_size();
   prepare_scratch(nparts);
-  predict(nparts);
-  update_neighbors(nparts);
-  contact_phase(dt_, nparts);
-  correct(true, nparts);
-  ++step_;
-  time_ += dt_;
-  // Each removal fills its hole with the last contact, and new contacts are appended, so the table
-  // drifts out of particle order; its threads' ranges then share more and more particles, whose
-  // loads are summed serially (sum_border_loads). Restoring the order on a fixed step schedule keeps
-  // the results independent of the thread count and a resumed run identical to an uninterrupted one.
-  if (step_ % kContactSortInterval == 0 && !contacts_sorted()) sort_contacts();
+  predict<false>(nparts);
+  for (int64_t k = 0; k < nsteps; ++k) {
+    update_neighbors(nparts);
+    contact_phase(dt_, nparts);
+    ++step_;
+    time_ += dt_;
+    // Each removal fills its hole with the last contact, and new contacts are appended, so the
+    // table drifts out of particle order; its threads' ranges then share more and more particles,
+    // whose loads are summed serially (sum_border_loads). Restoring the order on a fixed step
+    // schedule keeps the results independent of the thread count and a resumed run identical to an
+    // uninterrupted one.
+    if (step_ % kContactSortInterval == 0 && !contacts_sorted()) sort_contacts();
+    if (k + 1 < nsteps) {
+      prepare_scratch(nparts);
+      predict<true>(nparts);
+    } else {
+      correct(true, nparts);
+    }
+  }
 }
 
 bool System::contacts_sorted() const {

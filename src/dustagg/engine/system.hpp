@@ -57,7 +57,9 @@ class System {
   // Prepares a state read from a checkpoint to continue: forces are already at the current level.
   void resume();
   void step();
-  void run(int64_t nsteps) { for (int64_t k = 0; k < nsteps; ++k) step(); }
+  // nsteps steps, the same as step() nsteps times (bit for bit) but with each step's corrector
+  // fused into the next step's predictor: prefer it wherever nothing has to happen between steps.
+  void run(int64_t nsteps);
 
   EnergyBooks energy() const;
   // Books of contacts already broken (their energies live on here) and of creation.
@@ -128,6 +130,7 @@ class System {
   void clear_shifts_if_open();
   void prepare_scratch(int nth);
   void fill_spin_pred();
+  template <bool kCorrectFirst>
   void predict(int nth);
   void mark_border(std::size_t lo, std::size_t hi, int nt, ThreadScratch& scratch);
   void update_neighbors(int nth);
