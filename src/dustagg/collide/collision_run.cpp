@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <cmath>
@@ -315,13 +316,36 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     t_last_ckpt = now;
   };
 
+  // Steps up to the next one after which something has to happen (a sample, a snapshot, the
+  // footnote time, the separation test, the end): System::run fuses the steps in between, and the
+  // tests below, done after every step before, would all have been false in between. Time is
+  // advanced here exactly as the engine advances it (t += dt per step), so the stops fall on the
+  // same steps. Only the wall-clock checkpoints and progress lines now wait for the next stop.
+  auto steps_to_next_event = [&] {
+    const int64_t k0 = sys.step_count();
+    int64_t chunk = std::min(st.n_steps - k0, st.sample_every - k0 % st.sample_every);
+    if (cfg.snapshot_every > 0) chunk = std::min(chunk, cfg.snapshot_every - k0 % cfg.snapshot_every);
+    const bool watch_separation = cfg.stop_when_separated && st.tracker.contacted() && st.t_last_between >= 0 &&
+                                  !st.rows.empty() && st.rows.back()[DDELTA] < 0 && st.rows.back()[NCB] == 0;
+    if (!st.footnote_done || watch_separation) {
+      double t = sys.time();
+      for (int64_t m = 1; m <= chunk; ++m) {
+        t += sys.dt();
+        if ((!st.footnote_done && t >= st.t_footnote) || (watch_separation && t - st.t_last_between > kSeparatedFor)) {
+          chunk = m;
+          break;
+        }
+      }
+    }
+    return std::max<int64_t>(chunk, 1);
+  };
   while (sys.step_count() < st.n_steps) {
     if (stop_requested.load()) {
       checkpoint();
       if (cfg.progress) fmt::print(stderr, "\ninterrupted at step {}: checkpoint written; rerun the same command to resume\n", sys.step_count());
       return RunStatus::Interrupted;
     }
-    sys.step();
+    sys.run(steps_to_next_event());
     const int64_t k = sys.step_count();
     if (k % st.sample_every == 0 || k == st.n_steps) sample();
     if (cfg.snapshot_every > 0 && k % cfg.snapshot_every == 0) {
