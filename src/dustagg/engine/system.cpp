@@ -49,8 +49,10 @@ void on_parts(int nparts, F&& body) {
 
 System::System(const ContactParams& params, double dt, const Box& box) : params_(params), dt_(dt), box_(box) {
   // The list only has to find pairs closer than 2 r1; the skin trades rebuilds against list size
-  // (0.3 r1: a build every ~100 steps at 10 m/s; results do not depend on it).
-  neighbors_.configure(2 * params_.r1, 0.3 * params_.r1);
+  // and results do not depend on it. 0.8 r1: the bench collision at 10 m/s rebuilds 9 times in
+  // 2000 steps (29 with 0.3 r1) and the longer rows cost the per-step scan less than the builds
+  // saved (~5% of the step on two threads, docs/performance.md).
+  neighbors_.configure(2 * params_.r1, 0.8 * params_.r1);
 }
 
 void System::set_box(double L, double Ldot) {
