@@ -70,7 +70,8 @@ int System::team_size() const {
 void System::prepare_scratch(int nparts) {
   if (scratch_.size() < static_cast<std::size_t>(nparts)) scratch_.resize(static_cast<std::size_t>(nparts));
   for (ThreadScratch& s : scratch_) {
-    s.broken.clear(); s.found.clear(); s.border.clear(); s.border_loads.clear();
+    s.broken.clear(); s.found.clear(); s.border_loads.clear();
+    if (border_parts_ != nparts) s.border.clear();
     s.max_disp2 = 0;
   }
   const std::size_t nc = contacts_.size();
@@ -135,6 +136,9 @@ void System::predict(int nparts) {
   const std::vector<Vec3>& xref = neighbors_.reference_positions();
   const bool track = neighbors_.valid() && xref.size() == n;
   const Box box = box_;
+  // The border flags change only with the table (or the team): most steps create and break no
+  // contact, and re-deriving them read a row of the adjacency per particle in this memory-bound pass.
+  const bool remark = border_parts_ != nparts;
   on_parts(nparts, [&](int k) {
     const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
     double max2 = 0;
@@ -164,8 +168,9 @@ void System::predict(int nparts) {
     }
     ThreadScratch& scratch = scratch_[static_cast<std::size_t>(k)];
     scratch.max_disp2 = max2;
-    mark_border(lo, hi, nparts, scratch);
+    if (remark) mark_border(lo, hi, nparts, scratch);
   });
+  border_parts_ = nparts;
 }
 
 void System::update_neighbors(int nparts) {
@@ -491,6 +496,7 @@ void System::apply_events(double dt_twist, int nparts) {
   }
   if (!any) return;
   ++counters_.event_steps;
+  border_parts_ = 0;
   // New contacts for touching pairs, in the canonical (i ascending, j ascending) order: the parts
   // scanned ascending contiguous ranges. Their loads come after all others (highest indices).
   for (int k = 0; k < nparts; ++k)
@@ -584,6 +590,7 @@ void System::adjacency_renumber(int32_t particle, uint32_t from, uint32_t to) {
 }
 
 void System::rebuild_adjacency() {
+  border_parts_ = 0;
   const std::size_t n = particles_.size(), nc = contacts_.size();
   ++counters_.adjacency_rebuilds;
   adj_count_.assign(n, 0);
@@ -662,6 +669,7 @@ void System::clear_shifts_if_open() {
 }
 
 void System::initialize() {
+  border_parts_ = 0;
   const std::size_t n = particles_.size();
   clear_shifts_if_open();
   particle_books_.resize(n);

@@ -173,6 +173,7 @@ class System {
   std::vector<Vec3> spin_pred_;  // w^n + dt M^n / I1: the predicted spin of the twist update
   std::vector<Vec3> torque_new_;
   std::vector<uint8_t> border_;  // 1: the particle's contacts span two threads' contact ranges
+  int border_parts_ = 0;  // team size for which border_ and the scratch border lists hold; 0: stale
   static constexpr uint32_t kNoSlot = 0xFFFFFFFFu;
   std::vector<uint32_t> border_slot_;  // per contact: its index in the merged border loads, or kNoSlot
   std::vector<std::size_t> contact_bounds_;  // this step's partition of the contacts among threads
