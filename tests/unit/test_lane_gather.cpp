@@ -68,6 +68,24 @@ TEST(LaneGather, DifferenceLanesAreTheScalarDifferencesBitForBit) {
   }
 }
 
+TEST(LaneGather, SpinDifferencesAreTheScalarOnesBitForBit) {
+  constexpr double s = 0.37;
+  for (std::size_t nb = 0; nb <= kBlock; ++nb) {
+    const Data w = make(29, nb, 301 + nb), m = make(29, nb, 401 + nb);
+    double o[3][kBlock] = {}, q[3][kBlock] = {};
+    dustagg::lanes::gather_spin_differences(w.v.data(), m.v.data(), s, [&](std::size_t b) { return w.i[b]; },
+                                            [&](std::size_t b) { return w.j[b]; }, nb, o[0], o[1], o[2], q[0], q[1], q[2]);
+    for (std::size_t b = 0; b < nb; ++b) {
+      const auto i = static_cast<std::size_t>(w.i[b]), j = static_cast<std::size_t>(w.j[b]);
+      const Vec3 d = w.v[i] - w.v[j];
+      const Vec3 p = (w.v[i] + s * m.v[i]) - (w.v[j] + s * m.v[j]);
+      ASSERT_EQ(o[0][b], d.x); ASSERT_EQ(o[1][b], d.y); ASSERT_EQ(o[2][b], d.z);
+      ASSERT_EQ(q[0][b], p.x) << "nb " << nb << " lane " << b;
+      ASSERT_EQ(q[1][b], p.y); ASSERT_EQ(q[2][b], p.z);
+    }
+  }
+}
+
 }  // namespace
 
 namespace {

@@ -93,6 +93,46 @@ template <std::size_t kBlock, class IndexI, class IndexJ>
   }
 }
 
+// (w[i(b)] - w[j(b)]) into the lanes of d_old and ((w[i] + s m[i]) - (w[j] + s m[j])) into those of
+// d_pred: the spins at t_n and the predicted spins w + dt M / I1 of the twist update (PHYSICS.md
+// 2.7), formed per contact end from the spins and torques rather than stored per particle.
+template <std::size_t kBlock, class IndexI, class IndexJ>
+[[gnu::always_inline]] inline void gather_spin_differences(const Vec3* w, const Vec3* m, double s, IndexI i, IndexJ j,
+                                                           std::size_t nb, double (&ox)[kBlock], double (&oy)[kBlock],
+                                                           double (&oz)[kBlock], double (&px)[kBlock],
+                                                           double (&py)[kBlock], double (&pz)[kBlock]) {
+  std::size_t b = 0;
+#if defined(__AVX2__)
+  const __m256d sv = _mm256_set1_pd(s);
+  for (; b + 4 <= nb; b += 4) {
+    using detail::load3;
+    __m256d d_old[4], d_pred[4];
+    for (int q = 0; q < 4; ++q) {
+      const __m256d wi = load3(w[i(b + q)]), wj = load3(w[j(b + q)]);
+      const __m256d pi = _mm256_add_pd(wi, _mm256_mul_pd(sv, load3(m[i(b + q)])));
+      const __m256d pj = _mm256_add_pd(wj, _mm256_mul_pd(sv, load3(m[j(b + q)])));
+      d_old[q] = _mm256_sub_pd(wi, wj);
+      d_pred[q] = _mm256_sub_pd(pi, pj);
+    }
+    __m256d cx, cy, cz, unused;
+    detail::transpose4(d_old[0], d_old[1], d_old[2], d_old[3], cx, cy, cz, unused);
+    _mm256_storeu_pd(&ox[b], cx);
+    _mm256_storeu_pd(&oy[b], cy);
+    _mm256_storeu_pd(&oz[b], cz);
+    detail::transpose4(d_pred[0], d_pred[1], d_pred[2], d_pred[3], cx, cy, cz, unused);
+    _mm256_storeu_pd(&px[b], cx);
+    _mm256_storeu_pd(&py[b], cy);
+    _mm256_storeu_pd(&pz[b], cz);
+  }
+#endif
+  for (; b < nb; ++b) {
+    const Vec3 d = w[i(b)] - w[j(b)];
+    const Vec3 p = (w[i(b)] + s * m[i(b)]) - (w[j(b)] + s * m[j(b)]);
+    ox[b] = d.x; oy[b] = d.y; oz[b] = d.z;
+    px[b] = p.x; py[b] = p.y; pz[b] = p.z;
+  }
+}
+
 // The contact state as ten doubles in a row, n1, n2, nc_prev, phi: the vector paths below move it
 // as 4 + 4 + 2 doubles.
 static_assert(sizeof(ContactState) == 10 * sizeof(double) && alignof(ContactState) == alignof(double));

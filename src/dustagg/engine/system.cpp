@@ -131,8 +131,6 @@ void System::predict(int nparts) {
   const Vec3* m = particles_.torque.data();
   Vec3* m_new = torque_new_.data();
   Mat3* rot = rotation_.data();
-  Vec3* w_pred = spin_pred_.data();
-  const double spin_m = dt_ / params_.I1;
   const std::vector<Vec3>& xref = neighbors_.reference_positions();
   const bool track = neighbors_.valid() && xref.size() == n;
   const Box box = box_;
@@ -150,7 +148,6 @@ void System::predict(int nparts) {
       Vec3 vh = v[i] + hdt * f[i];
       Vec3 xi = x[i] + dt * vh;
       rot[i] = rotation_matrix_step(dt * w[i] + rot_m * m[i]);
-      w_pred[i] = w[i] + spin_m * m[i];  // the twist's predicted spin (PHYSICS.md 2.7), once per particle
       if (box.periodic) {
         for (int a = 0; a < 3; ++a) {
           const double s = std::floor(xi[a] / box.L);
@@ -248,7 +245,8 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
   const double break_d = 2 * p.r1 - p.delta_break, two_r1 = 2 * p.r1;
   const Vec3* x = particles_.x.data();
   const Vec3* w = particles_.omega.data();
-  const Vec3* w_pred = spin_pred_.data();
+  const Vec3* torque = particles_.torque.data();  // M^n, for the predicted spins
+  const double spin_m = dt_ / p.I1;
   const Vec3* vh = particles_.v.data();
   const Mat3* rot = rotation_.data();
   const uint8_t* border = border_.data();
@@ -269,7 +267,7 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
       __builtin_prefetch(reinterpret_cast<const char*>(&rot[j]) + 64);
       __builtin_prefetch(&x[j]);
       __builtin_prefetch(&w[j]);
-      __builtin_prefetch(&w_pred[j]);
+      __builtin_prefetch(&torque[j]);
       __builtin_prefetch(&f_new[j], 1);
       __builtin_prefetch(&m_new[j], 1);
     }
@@ -279,8 +277,8 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
     const auto second = [&](std::size_t b) { return pair[base + b][1]; };
     lanes::gather_mat3(rot, first, nb, blk.rot1);
     lanes::gather_mat3(rot, second, nb, blk.rot2);
-    lanes::gather_difference(w, first, second, nb, blk.dw_old.x, blk.dw_old.y, blk.dw_old.z);
-    lanes::gather_difference(w_pred, first, second, nb, blk.dw_pred.x, blk.dw_pred.y, blk.dw_pred.z);
+    lanes::gather_spin_differences(w, torque, spin_m, first, second, nb, blk.dw_old.x, blk.dw_old.y, blk.dw_old.z,
+                                   blk.dw_pred.x, blk.dw_pred.y, blk.dw_pred.z);
     if constexpr (kPeriodic) {
       for (std::size_t b = 0; b < nb; ++b) {
         const std::size_t c = base + b;
@@ -653,14 +651,6 @@ void System::correct(bool correct_velocities, int nparts) {
   });
 }
 
-// The predicted spins as predict() computes them, for a contact phase without a predictor before it.
-void System::fill_spin_pred() {
-  const std::size_t n = particles_.size();
-  const double spin_m = dt_ / params_.I1;
-  spin_pred_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) spin_pred_[i] = particles_.omega[i] + spin_m * particles_.torque[i];
-}
-
 // Without a periodic box no contact has an image shift; a table carried over from a periodic cell
 // may still hold some. Cleared here once, so that the contact pass need not look at them.
 void System::clear_shifts_if_open() {
@@ -674,7 +664,6 @@ void System::initialize() {
   clear_shifts_if_open();
   particle_books_.resize(n);
   rotation_.assign(n, Mat3{});
-  fill_spin_pred();
   torque_new_.assign(n, Vec3{});
   border_.assign(n, 0);
   const int nparts = team_size();
@@ -700,7 +689,6 @@ void System::resume() {
   clear_shifts_if_open();
   particle_books_.resize(n);
   rotation_.assign(n, Mat3{});
-  fill_spin_pred();
   torque_new_.assign(n, Vec3{});
   border_.assign(n, 0);
   neighbors_.invalidate();

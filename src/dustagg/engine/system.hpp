@@ -129,7 +129,6 @@ class System {
   int team_size() const;
   void clear_shifts_if_open();
   void prepare_scratch(int nth);
-  void fill_spin_pred();
   template <bool kCorrectFirst>
   void predict(int nth);
   void mark_border(std::size_t lo, std::size_t hi, int nt, ThreadScratch& scratch);
@@ -170,7 +169,6 @@ class System {
   // recomputed where needed rather than stored.
   std::vector<Mat3> rotation_;  // this step's rotation of each particle (PHYSICS.md 2.4)
   std::size_t parallel_min_ = kParallelMin;
-  std::vector<Vec3> spin_pred_;  // w^n + dt M^n / I1: the predicted spin of the twist update
   std::vector<Vec3> torque_new_;
   std::vector<uint8_t> border_;  // 1: the particle's contacts span two threads' contact ranges
   int border_parts_ = 0;  // team size for which border_ and the scratch border lists hold; 0: stale
