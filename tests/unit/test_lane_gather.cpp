@@ -1,5 +1,5 @@
-// The contact pass's gathers (engine/lane_gather.hpp) are pure data movement: every lane must hold
-// exactly what the element-by-element copy gives, for every block length (the vector path takes
+// The contact pass's gathers (engine/lane_gather.hpp) are pure data movement and elementwise
+// arithmetic: every lane must hold exactly what the scalar expressions give, for every block length (the vector path takes
 // four lanes at a time, the rest go element by element) and for gathers from the last element of
 // an array (the vector loads must not read past it).
 #include <gtest/gtest.h>
@@ -12,12 +12,10 @@
 
 namespace {
 
-using dustagg::Mat3;
 using dustagg::Vec3;
 constexpr std::size_t kBlock = 16;
 
 struct Data {
-  std::vector<Mat3> rot;
   std::vector<Vec3> v;
   std::vector<int32_t> i, j;
 };
@@ -26,10 +24,8 @@ Data make(std::size_t n, std::size_t nb, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1, 1);
   Data d;
-  d.rot.resize(n);
   d.v.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    for (double& m : d.rot[k].m) m = u(rng);
     d.v[k] = {u(rng), u(rng), u(rng)};
   }
   std::uniform_int_distribution<int32_t> pick(0, static_cast<int32_t>(n) - 1);
@@ -41,16 +37,6 @@ Data make(std::size_t n, std::size_t nb, unsigned seed) {
   if (nb > 0) d.j[nb - 1] = static_cast<int32_t>(n) - 1;
   if (nb > 1) d.i[nb - 2] = static_cast<int32_t>(n) - 1;
   return d;
-}
-
-TEST(LaneGather, RotationLanesAreTheEntriesBitForBit) {
-  for (std::size_t nb = 0; nb <= kBlock; ++nb) {
-    const Data d = make(37, nb, 11 + nb);
-    double out[9][kBlock] = {};
-    dustagg::lanes::gather_mat3(d.rot.data(), [&](std::size_t b) { return d.i[b]; }, nb, out);
-    for (std::size_t b = 0; b < nb; ++b)
-      for (int e = 0; e < 9; ++e) ASSERT_EQ(out[e][b], d.rot[static_cast<std::size_t>(d.i[b])].m[e]) << "nb " << nb << " lane " << b << " entry " << e;
-  }
 }
 
 TEST(LaneGather, DifferenceLanesAreTheScalarDifferencesBitForBit) {
@@ -68,20 +54,23 @@ TEST(LaneGather, DifferenceLanesAreTheScalarDifferencesBitForBit) {
   }
 }
 
-TEST(LaneGather, SpinDifferencesAreTheScalarOnesBitForBit) {
-  constexpr double s = 0.37;
+TEST(LaneGather, SpinLanesAreTheScalarExpressionsBitForBit) {
+  constexpr double s = 0.37, dt = 0.1, h = 0.021;
   for (std::size_t nb = 0; nb <= kBlock; ++nb) {
     const Data w = make(29, nb, 301 + nb), m = make(29, nb, 401 + nb);
-    double o[3][kBlock] = {}, q[3][kBlock] = {};
-    dustagg::lanes::gather_spin_differences(w.v.data(), m.v.data(), s, [&](std::size_t b) { return w.i[b]; },
-                                            [&](std::size_t b) { return w.j[b]; }, nb, o[0], o[1], o[2], q[0], q[1], q[2]);
+    double l[12][kBlock] = {};
+    const dustagg::lanes::SpinLanes out{{l[0], l[1], l[2]}, {l[3], l[4], l[5]}, {l[6], l[7], l[8]}, {l[9], l[10], l[11]}};
+    dustagg::lanes::gather_spins(w.v.data(), m.v.data(), s, dt, h, [&](std::size_t b) { return w.i[b]; },
+                                 [&](std::size_t b) { return w.j[b]; }, nb, out);
     for (std::size_t b = 0; b < nb; ++b) {
       const auto i = static_cast<std::size_t>(w.i[b]), j = static_cast<std::size_t>(w.j[b]);
-      const Vec3 d = w.v[i] - w.v[j];
-      const Vec3 p = (w.v[i] + s * m.v[i]) - (w.v[j] + s * m.v[j]);
-      ASSERT_EQ(o[0][b], d.x); ASSERT_EQ(o[1][b], d.y); ASSERT_EQ(o[2][b], d.z);
-      ASSERT_EQ(q[0][b], p.x) << "nb " << nb << " lane " << b;
-      ASSERT_EQ(q[1][b], p.y); ASSERT_EQ(q[2][b], p.z);
+      const Vec3 want[4] = {w.v[i] - w.v[j], (w.v[i] + s * m.v[i]) - (w.v[j] + s * m.v[j]), dt * w.v[i] + h * m.v[i],
+                            dt * w.v[j] + h * m.v[j]};
+      for (int q = 0; q < 4; ++q) {
+        ASSERT_EQ(l[3 * q][b], want[q].x) << "nb " << nb << " lane " << b << " quantity " << q;
+        ASSERT_EQ(l[3 * q + 1][b], want[q].y) << "nb " << nb << " lane " << b << " quantity " << q;
+        ASSERT_EQ(l[3 * q + 2][b], want[q].z) << "nb " << nb << " lane " << b << " quantity " << q;
+      }
     }
   }
 }

@@ -38,34 +38,6 @@ namespace detail {
 }  // namespace detail
 #endif
 
-// out[e][b] = rot[idx(b)].m[e] for b in [0, nb).
-template <std::size_t kBlock, class Index>
-[[gnu::always_inline]] inline void gather_mat3(const Mat3* rot, Index idx, std::size_t nb, double (&out)[9][kBlock]) {
-  std::size_t b = 0;
-#if defined(__AVX2__)
-  for (; b + 4 <= nb; b += 4) {
-    const double* A = rot[idx(b)].m;
-    const double* B = rot[idx(b + 1)].m;
-    const double* C = rot[idx(b + 2)].m;
-    const double* D = rot[idx(b + 3)].m;
-    for (int h = 0; h < 8; h += 4) {
-      __m256d c0, c1, c2, c3;
-      detail::transpose4(_mm256_loadu_pd(A + h), _mm256_loadu_pd(B + h), _mm256_loadu_pd(C + h), _mm256_loadu_pd(D + h),
-                         c0, c1, c2, c3);
-      _mm256_storeu_pd(&out[h][b], c0);
-      _mm256_storeu_pd(&out[h + 1][b], c1);
-      _mm256_storeu_pd(&out[h + 2][b], c2);
-      _mm256_storeu_pd(&out[h + 3][b], c3);
-    }
-    _mm256_storeu_pd(&out[8][b], _mm256_setr_pd(A[8], B[8], C[8], D[8]));
-  }
-#endif
-  for (; b < nb; ++b) {
-    const double* m = rot[idx(b)].m;
-    for (int e = 0; e < 9; ++e) out[e][b] = m[e];
-  }
-}
-
 // (x[i(b)] - x[j(b)]) into the lanes ox, oy, oz, for b in [0, nb).
 template <std::size_t kBlock, class IndexI, class IndexJ>
 [[gnu::always_inline]] inline void gather_difference(const Vec3* v, IndexI i, IndexJ j, std::size_t nb, double (&ox)[kBlock],
@@ -93,43 +65,55 @@ template <std::size_t kBlock, class IndexI, class IndexJ>
   }
 }
 
-// (w[i(b)] - w[j(b)]) into the lanes of d_old and ((w[i] + s m[i]) - (w[j] + s m[j])) into those of
-// d_pred: the spins at t_n and the predicted spins w + dt M / I1 of the twist update (PHYSICS.md
-// 2.7), formed per contact end from the spins and torques rather than stored per particle.
-template <std::size_t kBlock, class IndexI, class IndexJ>
-[[gnu::always_inline]] inline void gather_spin_differences(const Vec3* w, const Vec3* m, double s, IndexI i, IndexJ j,
-                                                           std::size_t nb, double (&ox)[kBlock], double (&oy)[kBlock],
-                                                           double (&oz)[kBlock], double (&px)[kBlock],
-                                                           double (&py)[kBlock], double (&pz)[kBlock]) {
+// Per contact of the block, from the spins w and torques m (at t_n) of its particles i and j:
+//   d_old  = w_i - w_j                                 the spins' difference,
+//   d_pred = (w_i + s m_i) - (w_j + s m_j)             the predicted spins' (PHYSICS.md 2.7),
+//   th_i   = dt w_i + h m_i,  th_j = dt w_j + h m_j    this step's rotation vectors (2.4),
+// each a lane triple (x, y, z). Formed per contact end rather than stored per particle: the
+// predictor then streams two arrays fewer, and these loads are shared.
+struct SpinLanes {
+  double* d_old[3];
+  double* d_pred[3];
+  double* th_i[3];
+  double* th_j[3];
+};
+template <class IndexI, class IndexJ>
+[[gnu::always_inline]] inline void gather_spins(const Vec3* w, const Vec3* m, double s, double dt, double h, IndexI i,
+                                                IndexJ j, std::size_t nb, const SpinLanes& out) {
   std::size_t b = 0;
 #if defined(__AVX2__)
-  const __m256d sv = _mm256_set1_pd(s);
+  const __m256d sv = _mm256_set1_pd(s), dtv = _mm256_set1_pd(dt), hv = _mm256_set1_pd(h);
+  auto store3 = [](double* const (&o)[3], std::size_t at, const __m256d (&rows)[4]) {
+    __m256d cx, cy, cz, unused;
+    detail::transpose4(rows[0], rows[1], rows[2], rows[3], cx, cy, cz, unused);
+    _mm256_storeu_pd(o[0] + at, cx);
+    _mm256_storeu_pd(o[1] + at, cy);
+    _mm256_storeu_pd(o[2] + at, cz);
+  };
   for (; b + 4 <= nb; b += 4) {
     using detail::load3;
-    __m256d d_old[4], d_pred[4];
+    __m256d d_old[4], d_pred[4], th_i[4], th_j[4];
     for (int q = 0; q < 4; ++q) {
       const __m256d wi = load3(w[i(b + q)]), wj = load3(w[j(b + q)]);
-      const __m256d pi = _mm256_add_pd(wi, _mm256_mul_pd(sv, load3(m[i(b + q)])));
-      const __m256d pj = _mm256_add_pd(wj, _mm256_mul_pd(sv, load3(m[j(b + q)])));
+      const __m256d mi = load3(m[i(b + q)]), mj = load3(m[j(b + q)]);
       d_old[q] = _mm256_sub_pd(wi, wj);
-      d_pred[q] = _mm256_sub_pd(pi, pj);
+      d_pred[q] = _mm256_sub_pd(_mm256_add_pd(wi, _mm256_mul_pd(sv, mi)), _mm256_add_pd(wj, _mm256_mul_pd(sv, mj)));
+      th_i[q] = _mm256_add_pd(_mm256_mul_pd(dtv, wi), _mm256_mul_pd(hv, mi));
+      th_j[q] = _mm256_add_pd(_mm256_mul_pd(dtv, wj), _mm256_mul_pd(hv, mj));
     }
-    __m256d cx, cy, cz, unused;
-    detail::transpose4(d_old[0], d_old[1], d_old[2], d_old[3], cx, cy, cz, unused);
-    _mm256_storeu_pd(&ox[b], cx);
-    _mm256_storeu_pd(&oy[b], cy);
-    _mm256_storeu_pd(&oz[b], cz);
-    detail::transpose4(d_pred[0], d_pred[1], d_pred[2], d_pred[3], cx, cy, cz, unused);
-    _mm256_storeu_pd(&px[b], cx);
-    _mm256_storeu_pd(&py[b], cy);
-    _mm256_storeu_pd(&pz[b], cz);
+    store3(out.d_old, b, d_old);
+    store3(out.d_pred, b, d_pred);
+    store3(out.th_i, b, th_i);
+    store3(out.th_j, b, th_j);
   }
 #endif
+  auto put = [](double* const (&o)[3], std::size_t at, const Vec3& v) { o[0][at] = v.x; o[1][at] = v.y; o[2][at] = v.z; };
   for (; b < nb; ++b) {
-    const Vec3 d = w[i(b)] - w[j(b)];
-    const Vec3 p = (w[i(b)] + s * m[i(b)]) - (w[j(b)] + s * m[j(b)]);
-    ox[b] = d.x; oy[b] = d.y; oz[b] = d.z;
-    px[b] = p.x; py[b] = p.y; pz[b] = p.z;
+    const Vec3 &wi = w[i(b)], &wj = w[j(b)], &mi = m[i(b)], &mj = m[j(b)];
+    put(out.d_old, b, wi - wj);
+    put(out.d_pred, b, (wi + s * mi) - (wj + s * mj));
+    put(out.th_i, b, dt * wi + h * mi);
+    put(out.th_j, b, dt * wj + h * mj);
   }
 }
 

@@ -122,15 +122,14 @@ void System::predict(int nparts) {
   const Vec3* m_old = torque_new_.data();  // kCorrectFirst: the previous step's M^n after the swap
   const double spin_c = 0.5 * dt_ * (1.0 / params_.I1);
   const std::size_t n = particles_.size();
-  const double dt = dt_, inv_I = 1.0 / params_.I1;
-  const double hdt = 0.5 * dt, rot_m = 0.5 * dt * dt * inv_I;
+  const double dt = dt_;
+  const double hdt = 0.5 * dt;
   Vec3* x = particles_.x.data();
   Vec3* v = particles_.v.data();
   Vec3* w = particles_.omega.data();
   Vec3* f = particles_.force.data();
   const Vec3* m = particles_.torque.data();
   Vec3* m_new = torque_new_.data();
-  Mat3* rot = rotation_.data();
   const std::vector<Vec3>& xref = neighbors_.reference_positions();
   const bool track = neighbors_.valid() && xref.size() == n;
   const Box box = box_;
@@ -147,7 +146,6 @@ void System::predict(int nparts) {
       }
       Vec3 vh = v[i] + hdt * f[i];
       Vec3 xi = x[i] + dt * vh;
-      rot[i] = rotation_matrix_step(dt * w[i] + rot_m * m[i]);
       if (box.periodic) {
         for (int a = 0; a < 3; ++a) {
           const double s = std::floor(xi[a] / box.L);
@@ -202,7 +200,7 @@ struct Lanes3 {
 };
 struct alignas(64) ContactBlock {
   Lanes3 n1, n2, r, dw_old, dw_pred, nc_prev, nc, f1, t1, t2;
-  double rot1[9][kBlock], rot2[9][kBlock];  // this step's rotations of particles i and j
+  Lanes3 th1, th2;                           // this step's rotation vectors of particles i and j
   double redo[kBlock];                       // nonzero: renormalise this lane exactly
   double phi[kBlock], phi_new[kBlock], d[kBlock], inv_d[kBlock], t[kBlock], pos[kBlock], fn[kBlock];
   // Nonzero: broken, beyond the elastic limits or beyond the JKR table: the scalar path. A double,
@@ -210,21 +208,25 @@ struct alignas(64) ContactBlock {
   double slow[kBlock];
 };
 
-// Lane b of n <- rot n, renormalised by the Newton step of renormalized() (vec3.hpp), the same
-// operations in the same order. Returns 1 where |rot n|^2 - 1 is beyond that step's range (the
-// caller redoes the block exactly), else 0; branch-free so that the loop over lanes vectorises.
-[[gnu::always_inline]] inline double rotate_lane(const double (&m)[9][kBlock], Lanes3& n, std::size_t b) {
-  const double x = n.x[b], y = n.y[b], z = n.z[b];
-  const double rx = m[0][b] * x + m[1][b] * y + m[2][b] * z;
-  const double ry = m[3][b] * x + m[4][b] * y + m[5][b] * z;
-  const double rz = m[6][b] * x + m[7][b] * y + m[8][b] * z;
-  const double n2 = rx * rx + ry * ry + rz * rz;
+// Lane b of n <- R n with R = rotation_matrix_step(theta) of the lane's theta (vec3.hpp; the same
+// operations in the same order), renormalised by the Newton step of renormalized(). Returns 1
+// where that is not what the scalar code does (the caller redoes the block exactly): theta beyond
+// the series branch (a step turning a particle by more than 0.01 rad), or |R n|^2 - 1 beyond the
+// Newton step's range; else 0. Branch-free so that the loop over lanes vectorises.
+[[gnu::always_inline]] inline double rotate_lane(const Lanes3& th, Lanes3& n, std::size_t b) {
+  const Vec3 theta = th.get(b);
+  const double a2 = norm2(theta);
+  double c, sp, tp;
+  rotation_series(a2, c, sp, tp);
+  const Mat3 m = rotation_from(theta, c, sp, tp);
+  const Vec3 r = m * n.get(b);
+  const double n2 = norm2(r);
   const double e = n2 - 1;
   const double g = 1.5 - 0.5 * n2;
-  n.x[b] = g * rx;
-  n.y[b] = g * ry;
-  n.z[b] = g * rz;
-  return static_cast<double>((e > 1e-6) | (e < -1e-6));
+  n.x[b] = g * r.x;
+  n.y[b] = g * r.y;
+  n.z[b] = g * r.z;
+  return static_cast<double>((e > 1e-6) | (e < -1e-6) | !(a2 < 1e-4));
 }
 }  // namespace
 
@@ -248,8 +250,11 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
   const Vec3* torque = particles_.torque.data();  // M^n, for the predicted spins
   const double spin_m = dt_ / p.I1;
   const Vec3* vh = particles_.v.data();
-  const Mat3* rot = rotation_.data();
   const uint8_t* border = border_.data();
+  // The rotation vectors dt w + (dt^2 / 2 I1) M of PHYSICS.md 2.4, as the predictor formed them;
+  // none in the initial contact phase (dt_twist = 0), which leaves the pointers where they are.
+  const bool rotate = dt_twist != 0;
+  const double rot_dt = dt_, rot_m = 0.5 * rot_dt * rot_dt * (1.0 / p.I1);
   Vec3* f_new = particles_.force.data();
   Vec3* m_new = torque_new_.data();
   const Box& box = box_;
@@ -263,8 +268,6 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
     // Prefetch the particle data of the next block (gathers by index miss the cache otherwise).
     for (std::size_t c = base + 2 * kBlock, e = std::min(base + 3 * kBlock, hi); c < e; ++c) {
       const int32_t j = pair[c][1];
-      __builtin_prefetch(&rot[j]);
-      __builtin_prefetch(reinterpret_cast<const char*>(&rot[j]) + 64);
       __builtin_prefetch(&x[j]);
       __builtin_prefetch(&w[j]);
       __builtin_prefetch(&torque[j]);
@@ -275,10 +278,13 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
     // whose norm has drifted beyond the Newton step's range is redone exactly, as in renormalized).
     const auto first = [&](std::size_t b) { return pair[base + b][0]; };
     const auto second = [&](std::size_t b) { return pair[base + b][1]; };
-    lanes::gather_mat3(rot, first, nb, blk.rot1);
-    lanes::gather_mat3(rot, second, nb, blk.rot2);
-    lanes::gather_spin_differences(w, torque, spin_m, first, second, nb, blk.dw_old.x, blk.dw_old.y, blk.dw_old.z,
-                                   blk.dw_pred.x, blk.dw_pred.y, blk.dw_pred.z);
+    lanes::gather_spins(w, torque, spin_m, rot_dt, rot_m, first, second, nb,
+                        {{blk.dw_old.x, blk.dw_old.y, blk.dw_old.z}, {blk.dw_pred.x, blk.dw_pred.y, blk.dw_pred.z},
+                         {blk.th1.x, blk.th1.y, blk.th1.z}, {blk.th2.x, blk.th2.y, blk.th2.z}});
+    if (!rotate) [[unlikely]] {
+      for (Lanes3* th : {&blk.th1, &blk.th2})
+        for (double* lane : {th->x, th->y, th->z}) std::fill(lane, lane + nb, 0.0);  // R = I exactly
+    }
     if constexpr (kPeriodic) {
       for (std::size_t b = 0; b < nb; ++b) {
         const std::size_t c = base + b;
@@ -291,14 +297,14 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
     }
     lanes::gather_state(state + base, nb, blk.n1.x, blk.n1.y, blk.n1.z, blk.n2.x, blk.n2.y, blk.n2.z, blk.nc_prev.x,
                         blk.nc_prev.y, blk.nc_prev.z, blk.phi);
-    for (std::size_t b = 0; b < nb; ++b) blk.redo[b] = rotate_lane(blk.rot1, blk.n1, b) + rotate_lane(blk.rot2, blk.n2, b);
+    for (std::size_t b = 0; b < nb; ++b) blk.redo[b] = rotate_lane(blk.th1, blk.n1, b) + rotate_lane(blk.th2, blk.n2, b);
     double redo = 0;  // a max, not a sum: the reduction then vectorises without reassociation
     for (std::size_t b = 0; b < nb; ++b) redo = std::max(redo, blk.redo[b]);
     if (redo != 0) [[unlikely]] {
       for (std::size_t b = 0; b < nb; ++b) {
         const std::size_t c = base + b;
-        blk.n1.set(b, renormalized(rot[pair[c][0]] * state[c].n1));
-        blk.n2.set(b, renormalized(rot[pair[c][1]] * state[c].n2));
+        blk.n1.set(b, renormalized(rotation_matrix_step(blk.th1.get(b)) * state[c].n1));
+        blk.n2.set(b, renormalized(rotation_matrix_step(blk.th2.get(b)) * state[c].n2));
       }
     }
     // (B) distance, normal (r12 / d by division, not by 1/d: exact for axis-aligned pairs, so that
@@ -663,7 +669,6 @@ void System::initialize() {
   const std::size_t n = particles_.size();
   clear_shifts_if_open();
   particle_books_.resize(n);
-  rotation_.assign(n, Mat3{});
   torque_new_.assign(n, Vec3{});
   border_.assign(n, 0);
   const int nparts = team_size();
@@ -688,7 +693,6 @@ void System::resume() {
   const std::size_t n = particles_.size();
   clear_shifts_if_open();
   particle_books_.resize(n);
-  rotation_.assign(n, Mat3{});
   torque_new_.assign(n, Vec3{});
   border_.assign(n, 0);
   neighbors_.invalidate();
@@ -703,7 +707,7 @@ void System::step() { run(1); }
 void System::run(int64_t nsteps) {
   if (nsteps <= 0) return;
   const std::size_t n = particles_.size();
-  if (rotation_.size() != n) throw std::logic_error("System::step before initialize");
+  if (torque_new_.size() != n) throw std::logic_error("System::step before initialize");
   const int nparts = team_size();
   prepare_scratch(nparts);
   predict<false>(nparts);

@@ -167,7 +167,6 @@ class System {
   // particles_.force accumulates F^{n+1}; torque_new_ accumulates M^{n+1} (M^n, in
   // particles_.torque, is needed until the correction). The predicted spin w^n + dt M^n / I1 is
   // recomputed where needed rather than stored.
-  std::vector<Mat3> rotation_;  // this step's rotation of each particle (PHYSICS.md 2.4)
   std::size_t parallel_min_ = kParallelMin;
   std::vector<Vec3> torque_new_;
   std::vector<uint8_t> border_;  // 1: the particle's contacts span two threads' contact ranges

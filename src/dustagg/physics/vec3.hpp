@@ -58,19 +58,15 @@ inline Vec3 rotate(const Vec3& v, const Vec3& theta) { return rotation_matrix(th
 // as R = c I + s' [theta]x + t' theta theta^T with c = cos|theta|, s' = sin|theta|/|theta|,
 // t' = (1 - cos|theta|)/|theta|^2, whose Taylor series (to theta^8, truncation below 1e-21 for
 // |theta| < 0.01) needs no root, division or trigonometric call. Larger angles use sin/cos.
-inline Mat3 rotation_matrix_step(const Vec3& theta) {
-  const double a2 = norm2(theta);
-  double c, sp, tp;
-  if (a2 < 1e-4) {
-    c = 1 - a2 * (1.0 / 2 - a2 * (1.0 / 24 - a2 * (1.0 / 720 - a2 * (1.0 / 40320))));
-    sp = 1 - a2 * (1.0 / 6 - a2 * (1.0 / 120 - a2 * (1.0 / 5040 - a2 * (1.0 / 362880))));
-    tp = 0.5 - a2 * (1.0 / 24 - a2 * (1.0 / 720 - a2 * (1.0 / 40320 - a2 * (1.0 / 3628800))));
-  } else {
-    const double a = std::sqrt(a2);
-    c = std::cos(a);
-    sp = std::sin(a) / a;
-    tp = (1 - c) / a2;
-  }
+// The coefficients of rotation_matrix_step on its series branch (a2 = |theta|^2 < 1e-4):
+// R = c I + sp [theta]x + tp theta theta^T. Separate so that the engine's vectorised contact pass
+// forms the very same matrix lane by lane.
+[[gnu::always_inline]] inline void rotation_series(double a2, double& c, double& sp, double& tp) {
+  c = 1 - a2 * (1.0 / 2 - a2 * (1.0 / 24 - a2 * (1.0 / 720 - a2 * (1.0 / 40320))));
+  sp = 1 - a2 * (1.0 / 6 - a2 * (1.0 / 120 - a2 * (1.0 / 5040 - a2 * (1.0 / 362880))));
+  tp = 0.5 - a2 * (1.0 / 24 - a2 * (1.0 / 720 - a2 * (1.0 / 40320 - a2 * (1.0 / 3628800))));
+}
+[[gnu::always_inline]] inline Mat3 rotation_from(const Vec3& theta, double c, double sp, double tp) {
   const double x = theta.x, y = theta.y, z = theta.z;
   const double sx = sp * x, sy = sp * y, sz = sp * z, tx = tp * x, ty = tp * y, tz = tp * z;
   Mat3 r;
@@ -78,6 +74,19 @@ inline Mat3 rotation_matrix_step(const Vec3& theta) {
   r.m[3] = ty * x + sz; r.m[4] = c + ty * y;  r.m[5] = ty * z - sx;
   r.m[6] = tz * x - sy; r.m[7] = tz * y + sx; r.m[8] = c + tz * z;
   return r;
+}
+inline Mat3 rotation_matrix_step(const Vec3& theta) {
+  const double a2 = norm2(theta);
+  double c, sp, tp;
+  if (a2 < 1e-4) {
+    rotation_series(a2, c, sp, tp);
+  } else {
+    const double a = std::sqrt(a2);
+    c = std::cos(a);
+    sp = std::sin(a) / a;
+    tp = (1 - c) / a2;
+  }
+  return rotation_from(theta, c, sp, tp);
 }
 
 // v / |v| with one division.
