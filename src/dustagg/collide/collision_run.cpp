@@ -321,17 +321,23 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   // tests below, done after every step before, would all have been false in between. Time is
   // advanced here exactly as the engine advances it (t += dt per step), so the stops fall on the
   // same steps. Only the wall-clock checkpoints and progress lines now wait for the next stop.
+  // The time-dependent tests after a step; everything else they read changes only at a sample.
+  auto footnote_due = [&](double t) { return !st.footnote_done && t >= st.t_footnote; };
+  auto separation_armed = [&] {
+    return cfg.stop_when_separated && st.tracker.contacted() && st.t_last_between >= 0 && !st.rows.empty() &&
+           st.rows.back()[DDELTA] < 0 && st.rows.back()[NCB] == 0;
+  };
+  auto separated = [&](double t, bool armed) { return armed && t - st.t_last_between > kSeparatedFor; };
   auto steps_to_next_event = [&] {
     const int64_t k0 = sys.step_count();
     int64_t chunk = std::min(st.n_steps - k0, st.sample_every - k0 % st.sample_every);
     if (cfg.snapshot_every > 0) chunk = std::min(chunk, cfg.snapshot_every - k0 % cfg.snapshot_every);
-    const bool watch_separation = cfg.stop_when_separated && st.tracker.contacted() && st.t_last_between >= 0 &&
-                                  !st.rows.empty() && st.rows.back()[DDELTA] < 0 && st.rows.back()[NCB] == 0;
-    if (!st.footnote_done || watch_separation) {
+    const bool armed = separation_armed();
+    if (!st.footnote_done || armed) {
       double t = sys.time();
       for (int64_t m = 1; m <= chunk; ++m) {
         t += sys.dt();
-        if ((!st.footnote_done && t >= st.t_footnote) || (watch_separation && t - st.t_last_between > kSeparatedFor)) {
+        if (footnote_due(t) || separated(t, armed)) {
           chunk = m;
           break;
         }
@@ -353,15 +359,13 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
       write_vtp((fs::path(dir) / name).string(), extract_aggregate(sys), mc);
       st.snapshots.push_back({sys.time() * mc.t_c_s, name});
     }
-    if (!st.footnote_done && sys.time() >= st.t_footnote) {
+    if (footnote_due(sys.time())) {
       const Outcome o = measure_outcome(sys, n1, n2);
       st.footnote_done = true;
       st.f_gro_footnote = o.f_gro;
       st.n_largest_footnote = static_cast<int64_t>(o.n_largest);
     }
-    if (cfg.stop_when_separated && st.tracker.contacted() && st.t_last_between >= 0 &&
-        sys.time() - st.t_last_between > kSeparatedFor && !st.rows.empty() && st.rows.back()[DDELTA] < 0 &&
-        st.rows.back()[NCB] == 0) {
+    if (separated(sys.time(), separation_armed())) {
       st.ended_early = true;
       if (k % st.sample_every != 0) sample();
       break;

@@ -1,11 +1,12 @@
 #pragma once
-// Gathers of per-particle data into the contact pass's lanes (structure of arrays, one lane per
-// contact of a block). Pure data movement: the lanes receive the very same doubles (and the very
-// same differences) whichever path runs, so results do not depend on it.
+// Moves per-particle data and contact states into the contact pass's lanes (structure of arrays,
+// one lane per contact of a block) and the states back. Data movement plus elementwise
+// arithmetic (differences, w + s M): each path does the same operations on the same doubles, so
+// results do not depend on which runs.
 //
 // Why hand-written: done element by element, the gathers were a third of the contact pass's
-// instructions (a load and a store per double, 18 doubles of rotation per contact alone). With
-// AVX2, four particles' rows are loaded as vectors and transposed in registers: about half the
+// instructions (a load and a store per double). With AVX2, four particles' rows (or four
+// consecutive contact states) are loaded as vectors and transposed in registers: about half the
 // instructions. Where AVX2 is not available the portable loops below are the whole story.
 #include <cstddef>
 #include <cstdint>

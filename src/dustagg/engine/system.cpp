@@ -45,6 +45,15 @@ void on_parts(int nparts, F&& body) {
     for (int k = t; k < nparts; k += nt) body(k);
   }
 }
+
+// The corrector for one particle: v^{n+1} = v^{n+1/2} + dt/2 F^{n+1},
+// w^{n+1} = w^n + dt/(2 I1) (M^n + M^{n+1}). One function for correct() and the fused pass of
+// predict<true>, so that both do the same operations in the same order.
+[[gnu::always_inline]] inline void correct_particle(Vec3& v, Vec3& w, const Vec3& f, const Vec3& m_old, const Vec3& m_new,
+                                                    double half_dt, double spin_c) {
+  v += half_dt * f;
+  w += spin_c * (m_old + m_new);
+}
 }  // namespace
 
 System::System(const ContactParams& params, double dt, const Box& box) : params_(params), dt_(dt), box_(box) {
@@ -120,10 +129,9 @@ void System::predict(int nparts) {
   ScopedTimer t(timers_.integration);
   if constexpr (kCorrectFirst) std::swap(particles_.torque, torque_new_);  // see correct()
   const Vec3* m_old = torque_new_.data();  // kCorrectFirst: the previous step's M^n after the swap
-  const double spin_c = 0.5 * dt_ * (1.0 / params_.I1);
   const std::size_t n = particles_.size();
   const double dt = dt_;
-  const double hdt = 0.5 * dt;
+  const double hdt = 0.5 * dt, spin_c = hdt * (1.0 / params_.I1);  // as correct()
   Vec3* x = particles_.x.data();
   Vec3* v = particles_.v.data();
   Vec3* w = particles_.omega.data();
@@ -140,10 +148,7 @@ void System::predict(int nparts) {
     const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
     double max2 = 0;
     for (std::size_t i = lo; i < hi; ++i) {
-      if constexpr (kCorrectFirst) {
-        v[i] += hdt * f[i];
-        w[i] += spin_c * (m_old[i] + m[i]);
-      }
+      if constexpr (kCorrectFirst) correct_particle(v[i], w[i], f[i], m_old[i], m[i], hdt, spin_c);
       Vec3 vh = v[i] + hdt * f[i];
       Vec3 xi = x[i] + dt * vh;
       if (box.periodic) {
@@ -265,7 +270,7 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
   ContactBlock blk;
   for (std::size_t base = lo; base < hi; base += kBlock) {
     const std::size_t nb = std::min(kBlock, hi - base);
-    // Prefetch the particle data of the next block (gathers by index miss the cache otherwise).
+    // Prefetch the particle data of the block after next (gathers by index miss the cache otherwise).
     for (std::size_t c = base + 2 * kBlock, e = std::min(base + 3 * kBlock, hi); c < e; ++c) {
       const int32_t j = pair[c][1];
       __builtin_prefetch(&x[j]);
@@ -274,8 +279,9 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
       __builtin_prefetch(&f_new[j], 1);
       __builtin_prefetch(&m_new[j], 1);
     }
-    // (A) gather (scalar), then rotate and renormalise the pointers (vectorised; the rare lane
-    // whose norm has drifted beyond the Newton step's range is redone exactly, as in renormalized).
+    // (A) gather into the lanes, then rotate and renormalise the pointers (vectorised; the rare
+    // lane turning too far for the series or whose norm has drifted beyond the Newton step's range
+    // is redone exactly, as rotation_matrix_step and renormalized do).
     const auto first = [&](std::size_t b) { return pair[base + b][0]; };
     const auto second = [&](std::size_t b) { return pair[base + b][1]; };
     lanes::gather_spins(w, torque, spin_m, rot_dt, rot_m, first, second, nb,
@@ -633,10 +639,9 @@ void System::sort_contacts() {
 }
 
 // Velocity-Verlet corrector (PHYSICS.md 3.1 step 4) with the forces summed during the contact
-// phase: v^{n+1} = v^{n+1/2} + dt/2 F^{n+1}, w^{n+1} = w^n + dt/(2 I1) (M^n + M^{n+1}).
-// Velocity-Verlet corrector (PHYSICS.md 3.1 step 4). M^{n+1} becomes the torque by swapping the
-// two torque arrays rather than by a copy (one stream less); M^n, in torque_new_ afterwards, is
-// read once more and then cleared by the next predict().
+// phase (correct_particle). M^{n+1} becomes the torque by swapping the two torque arrays rather
+// than by a copy (one stream less); M^n, in torque_new_ afterwards, is read once more and then
+// cleared by the next predict().
 void System::correct(bool correct_velocities, int nparts) {
   ScopedTimer t(timers_.integration);
   std::swap(particles_.torque, torque_new_);
@@ -650,10 +655,7 @@ void System::correct(bool correct_velocities, int nparts) {
   const Vec3* m_new = particles_.torque.data();
   on_parts(nparts, [&](int k) {
     const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
-    for (std::size_t i = lo; i < hi; ++i) {
-      v[i] += half_dt * f[i];
-      w[i] += spin_c * (m_old[i] + m_new[i]);
-    }
+    for (std::size_t i = lo; i < hi; ++i) correct_particle(v[i], w[i], f[i], m_old[i], m_new[i], half_dt, spin_c);
   });
 }
 
@@ -665,7 +667,6 @@ void System::clear_shifts_if_open() {
 }
 
 void System::initialize() {
-  border_parts_ = 0;
   const std::size_t n = particles_.size();
   clear_shifts_if_open();
   particle_books_.resize(n);

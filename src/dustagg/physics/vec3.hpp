@@ -54,10 +54,6 @@ inline Mat3 rotation_matrix(const Vec3& theta) {
 
 inline Vec3 rotate(const Vec3& v, const Vec3& theta) { return rotation_matrix(theta) * v; }
 
-// The same rotation for the small per-step increments of the integrator (PHYSICS.md 2.4): written
-// as R = c I + s' [theta]x + t' theta theta^T with c = cos|theta|, s' = sin|theta|/|theta|,
-// t' = (1 - cos|theta|)/|theta|^2, whose Taylor series (to theta^8, truncation below 1e-21 for
-// |theta| < 0.01) needs no root, division or trigonometric call. Larger angles use sin/cos.
 // The coefficients of rotation_matrix_step on its series branch (a2 = |theta|^2 < 1e-4):
 // R = c I + sp [theta]x + tp theta theta^T. Separate so that the engine's vectorised contact pass
 // forms the very same matrix lane by lane.
@@ -75,6 +71,10 @@ inline Vec3 rotate(const Vec3& v, const Vec3& theta) { return rotation_matrix(th
   r.m[6] = tz * x - sy; r.m[7] = tz * y + sx; r.m[8] = c + tz * z;
   return r;
 }
+// The same rotation for the small per-step increments of the integrator (PHYSICS.md 2.4): written
+// as R = c I + s' [theta]x + t' theta theta^T with c = cos|theta|, s' = sin|theta|/|theta|,
+// t' = (1 - cos|theta|)/|theta|^2, whose Taylor series (to theta^8, truncation below 1e-21 for
+// |theta| < 0.01) needs no root, division or trigonometric call. Larger angles use sin/cos.
 inline Mat3 rotation_matrix_step(const Vec3& theta) {
   const double a2 = norm2(theta);
   double c, sp, tp;
