@@ -20,7 +20,7 @@ namespace {
 using namespace dustagg;
 using dustagg::tsupport::ScopedThreads;
 
-System collision(double dt) {
+System collision(double dt, double v_m_s = 5.0) {
   const auto& mc = tsupport::ice_constants();
   Aggregate a = tsupport::clean_bcca(6, 11, tsupport::equilibrium_bond(), 3.0);
   Aggregate b = tsupport::clean_bcca(6, 23, tsupport::equilibrium_bond(), 3.0);
@@ -28,7 +28,7 @@ System collision(double dt) {
   rotate_rigidly(a, random_rotation(rng));
   rotate_rigidly(b, random_rotation(rng));
   TwoBodyOptions opt;
-  opt.v_rel = 5.0 / mc.v_unit_m_s;
+  opt.v_rel = v_m_s / mc.v_unit_m_s;
   opt.gap = 2.0;  // touching within a few steps
   return make_system(place_two_bodies(std::move(a), std::move(b), opt, mc.r1), tsupport::ice_params(), dt);
 }
@@ -168,6 +168,33 @@ TEST(Run, FusedStepsEqualSingleStepsBitForBit) {
     ASSERT_GT(single.energy().dissipated.roll, 0.0);
     expect_bitwise_equal(fused, single);
     expect_bitwise_equal(chunked, single);
+  }
+}
+
+TEST(Run, NearListSkinDoesNotChangeResults) {
+  // New contacts are looked for among the near list's pairs, rebuilt when the particles may have
+  // moved half its skin. Skin 0 rebuilds it every step (the whole neighbour list scanned, as
+  // before the near list); other skins must find the very same contacts, bit for bit, across
+  // contacts made and broken (broken pairs join the near list between rebuilds), on 1 and 2 threads.
+  const double r1 = tsupport::ice_params().r1;
+  for (const int threads : {1, 2}) {
+    ScopedThreads t(threads);
+    System every_step = collision(0.1, 60.0);  // fast enough to break bonds
+    every_step.set_parallel_min(0);
+    every_step.set_near_skin(0);
+    every_step.run(kSteps);
+    ASSERT_GT(every_step.counters().contacts_made, 0);
+    ASSERT_GT(every_step.counters().contacts_broken, 0) << "no contact broken: the unbond path goes untested";
+    EXPECT_GE(every_step.counters().near_builds, kSteps);
+    for (const double skin : {0.02 * r1, 0.2 * r1, 1.0 * r1}) {
+      System s = collision(0.1, 60.0);
+      s.set_parallel_min(0);
+      s.set_near_skin(skin);
+      s.run(kSteps);
+      EXPECT_LT(s.counters().near_builds, skin > 0.1 * r1 ? kSteps / 4 : kSteps) << "skin " << skin;
+      EXPECT_EQ(s.counters().contacts_made, every_step.counters().contacts_made) << "skin " << skin;
+      expect_bitwise_equal(s, every_step);
+    }
   }
 }
 

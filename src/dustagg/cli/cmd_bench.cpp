@@ -157,6 +157,7 @@ nlohmann::json run_bench(const BenchArgs& a) {
           {"contacts_made", k1.contacts_made - k0.contacts_made},
           {"contacts_broken", k1.contacts_broken - k0.contacts_broken},
           {"neighbor_builds", sys.neighbors().builds() - builds0},
+          {"near_builds", k1.near_builds - k0.near_builds},
           {"energy_error_rel", std::abs(e1.total() - e0.total()) / e0.kinetic()},
           {"state_hash", state_hash(sys)},
           {"peak_rss_bytes", reset ? std::max(peak_setup, proc_status_bytes("VmHWM")) : proc_status_bytes("VmHWM")},
@@ -188,9 +189,10 @@ void print_bench(const nlohmann::json& r) {
              t["neighbor"].get<double>(), pct("neighbor"), t["contacts"].get<double>(), pct("contacts"),
              t["integration"].get<double>(), pct("integration"), t["analysis"].get<double>(), t["output"].get<double>(),
              t["other"].get<double>());
-  fmt::print("  contacts {} -> {} ({} made, {} broken), neighbour builds {}, energy error |dE|/K_ini {:.2e}\n",
+  fmt::print("  contacts {} -> {} ({} made, {} broken), neighbour builds {} (near list {}), energy error |dE|/K_ini {:.2e}\n",
              r["contacts_initial"].get<long>(), r["contacts_final"].get<long>(), r["contacts_made"].get<long>(),
-             r["contacts_broken"].get<long>(), r["neighbor_builds"].get<long>(), r["energy_error_rel"].get<double>());
+             r["contacts_broken"].get<long>(), r["neighbor_builds"].get<long>(), r["near_builds"].get<long>(),
+             r["energy_error_rel"].get<double>());
   const double start = r["rss_start_bytes"], run = r["peak_rss_run_bytes"], setup = r["peak_rss_setup_bytes"];
   fmt::print("  peak memory: run {:.1f} MiB = {:.0f} B/monomer ({:.0f} above the start-up {:.1f} MiB); set-up (builders) {:.1f} MiB\n",
              run / 1048576.0, run / n, (run - start) / n, start / 1048576.0, setup / 1048576.0);

@@ -16,6 +16,7 @@
 
 #include "dustagg/engine/deterministic_sum.hpp"
 #include "dustagg/engine/lane_gather.hpp"
+#include "dustagg/engine/lane_jkr.hpp"
 
 namespace dustagg {
 
@@ -62,6 +63,9 @@ System::System(const ContactParams& params, double dt, const Box& box) : params_
   // 2000 steps (29 with 0.3 r1) and the longer rows cost the per-step scan less than the builds
   // saved (~5% of the step on two threads, docs/performance.md).
   neighbors_.configure(2 * params_.r1, 0.8 * params_.r1);
+  // The near list's skin: rebuilt when some particle may have moved 0.1 r1 (every ~50 steps of the
+  // bench collision); results do not depend on it either.
+  near_skin_ = 0.2 * params_.r1;
 }
 
 void System::set_box(double L, double Ldot) {
@@ -82,6 +86,7 @@ void System::prepare_scratch(int nparts) {
     s.broken.clear(); s.found.clear(); s.border_loads.clear();
     if (border_parts_ != nparts) s.border.clear();
     s.max_disp2 = 0;
+    s.max_speed2 = 0;
   }
   const std::size_t nc = contacts_.size();
   contact_bounds_.resize(static_cast<std::size_t>(nparts) + 1);
@@ -146,11 +151,12 @@ void System::predict(int nparts) {
   const bool remark = border_parts_ != nparts;
   on_parts(nparts, [&](int k) {
     const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
-    double max2 = 0;
+    double max2 = 0, speed2 = 0;
     for (std::size_t i = lo; i < hi; ++i) {
       if constexpr (kCorrectFirst) correct_particle(v[i], w[i], f[i], m_old[i], m[i], hdt, spin_c);
       Vec3 vh = v[i] + hdt * f[i];
       Vec3 xi = x[i] + dt * vh;
+      speed2 = std::max(speed2, norm2(vh));  // before the wrap: the particle's own motion
       if (box.periodic) {
         for (int a = 0; a < 3; ++a) {
           const double s = std::floor(xi[a] / box.L);
@@ -168,6 +174,7 @@ void System::predict(int nparts) {
     }
     ThreadScratch& scratch = scratch_[static_cast<std::size_t>(k)];
     scratch.max_disp2 = max2;
+    scratch.max_speed2 = speed2;
     if (remark) mark_border(lo, hi, nparts, scratch);
   });
   border_parts_ = nparts;
@@ -177,22 +184,79 @@ void System::update_neighbors(int nparts) {
   ScopedTimer t(timers_.neighbor);
   double max2 = 0;
   for (int k = 0; k < nparts; ++k) max2 = std::max(max2, scratch_[static_cast<std::size_t>(k)].max_disp2);
-  if (!neighbors_.needs_rebuild_after(max2, particles_.size(), box_)) return;
-  neighbors_.build(particles_.x, box_);
-  mark_bonded();
+  const bool rebuild = neighbors_.needs_rebuild_after(max2, particles_.size(), box_);
+  if (rebuild) {
+    neighbors_.build(particles_.x, box_);
+    mark_bonded();
+  }
+  update_near(rebuild, nparts);
 }
 
-// Sets the bonded flag of the pair (i, j) in the half neighbour list (if the list holds it).
-void System::set_bonded(int32_t i, int32_t j, uint8_t value) {
+// Travel: each step moves every particle by dt |v^{n+1/2}| at most, so the sum of the steps'
+// largest such moves bounds every particle's displacement since the build; a pair's distance
+// changes by at most twice that plus the change of the image lattice (moving periodic walls).
+void System::update_near(bool list_rebuilt, int nparts) {
+  double speed2 = 0;
+  for (int k = 0; k < nparts; ++k) speed2 = std::max(speed2, scratch_[static_cast<std::size_t>(k)].max_speed2);
+  near_travel_ += dt_ * std::sqrt(speed2);
+  const double lattice = box_.periodic ? std::sqrt(3.0) * std::abs(box_.L - near_L_) : 0.0;
+  if (list_rebuilt || !near_valid_ || 2 * near_travel_ + lattice >= near_skin_) build_near();
+}
+
+// Unbonded pairs of the list closer than touching + near_skin_ (with a margin far above round-off):
+// any other unbonded pair of the list stays apart until the travel bound reaches half the skin.
+// In canonical order (i ascending, j ascending); pairs unbonded later are appended (unbond).
+void System::build_near() {
+  const double touch = 2 * params_.r1 * std::sqrt(1 + kTouchTolerance);
+  const double reach = touch + near_skin_ * (1 + 1e-6);
+  const double reach2 = reach * reach;
+  const Vec3* x = particles_.x.data();
+  uint8_t* bonded = bonded_.data();
+  near_.clear();
+  for (std::size_t i = 0, n = particles_.size(); i < n; ++i) {
+    const std::size_t end = neighbors_.end(i);
+    for (std::size_t k = neighbors_.begin(i); k < end; ++k) {
+      bonded[k] = static_cast<uint8_t>(bonded[k] & ~kNear);
+      if (bonded[k] & kBonded) continue;
+      const int32_t j = neighbors_.neighbor(k);
+      if (norm2(box_.minimum_image(x[i], x[j])) <= reach2) {
+        near_.push_back({static_cast<int32_t>(i), j, static_cast<uint32_t>(k)});
+        bonded[k] = static_cast<uint8_t>(bonded[k] | kNear);
+      }
+    }
+  }
+  near_travel_ = 0;
+  near_L_ = box_.L;
+  near_valid_ = true;
+  ++counters_.near_builds;
+}
+
+// The pair (i, j) is no longer in contact: it may touch anew, so it joins the near list (if the
+// neighbour list holds it; if not, it is beyond the list's reach until the next build).
+void System::unbond(int32_t i, int32_t j) {
   const int32_t a = std::min(i, j), b = std::max(i, j);
   const std::size_t end = neighbors_.end(static_cast<std::size_t>(a));
   for (std::size_t k = neighbors_.begin(static_cast<std::size_t>(a)); k < end; ++k)
-    if (neighbors_.neighbor(k) == b) { bonded_[k] = value; return; }
+    if (neighbors_.neighbor(k) == b) {
+      bonded_[k] = static_cast<uint8_t>(bonded_[k] & ~kBonded);
+      if (!(bonded_[k] & kNear)) {
+        near_.push_back({a, b, static_cast<uint32_t>(k)});
+        bonded_[k] = static_cast<uint8_t>(bonded_[k] | kNear);
+      }
+      return;
+    }
 }
 
+// The bonded flags of the list's pairs that are in the contact table (the near list follows).
 void System::mark_bonded() {
   bonded_.assign(neighbors_.pair_count(), 0);
-  for (const auto& p : contacts_.pair) set_bonded(p[0], p[1], 1);
+  for (const auto& p : contacts_.pair) {
+    const int32_t a = std::min(p[0], p[1]), b = std::max(p[0], p[1]);
+    const std::size_t end = neighbors_.end(static_cast<std::size_t>(a));
+    for (std::size_t k = neighbors_.begin(static_cast<std::size_t>(a)); k < end; ++k)
+      if (neighbors_.neighbor(k) == b) { bonded_[k] = kBonded; break; }
+  }
+  near_valid_ = false;
 }
 
 namespace {
@@ -327,17 +391,7 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
       blk.pos[b] = std::min(t, kBelowTMax) * InverseTable::kInvWidth;  // = t * kInvWidth in the table
       blk.slow[b] = static_cast<double>(d > break_d) + static_cast<double>(!(t < InverseTable::kTMax));
     }
-    // The table's coefficients are read by each lane's own (scalar) polynomial rather than copied
-    // into lanes first: copying eight doubles per contact cost more stores than the polynomial
-    // costs arithmetic. Same expression, same bits.
-    for (std::size_t b = 0; b < nb; ++b) {
-      int k = static_cast<int>(blk.pos[b]);
-      k = (k >= 0 && k < InverseTable::kIntervals) ? k : 0;  // NaN lanes (slow anyway)
-      const double* c = jkr::detail::kInverse.c[k];
-      const double sq = jkr::detail::sqrt_alpha_from_piece(blk.t[b], 2 * (blk.pos[b] - k) - 1, c[0], c[1], c[2], c[3],
-                                                          c[4], c[5], c[6], c[7]);
-      blk.fn[b] = jkr::force_of_sqrt_alpha(sq);
-    }
+    lanes::jkr_force_lanes(blk.t, blk.pos, nb, blk.fn);
     // (C) the elastic law
     for (std::size_t b = 0; b < nb; ++b) {
       const Vec3 n1 = blk.n1.get(b), n2 = blk.n2.get(b), nc = blk.nc.get(b);
@@ -401,22 +455,18 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
   }
 }
 
-// Pairs of the neighbour list rows [lo, hi) that are not in contact but touch now, in the canonical
-// order (i ascending, j ascending).
+// Pairs of the near list [lo, hi) that are not in contact but touch now, in near-list order.
 void System::scan_range(std::size_t lo, std::size_t hi, ThreadScratch& scratch) const {
   const double touch2 = 4 * params_.r1 * params_.r1 * (1 + kTouchTolerance);
   const Vec3* x = particles_.x.data();
   const uint8_t* bonded = bonded_.data();
-  for (std::size_t i = lo; i < hi; ++i) {
-    const std::size_t end = neighbors_.end(i);
-    for (std::size_t k = neighbors_.begin(i); k < end; ++k) {
-      if (bonded[k]) continue;
-      const int32_t j = neighbors_.neighbor(k);
-      ImageShift s;
-      const Vec3 r = box_.minimum_image(x[i], x[j], s);
-      if (norm2(r) <= touch2)
-        scratch.found.push_back({static_cast<int32_t>(i), j, static_cast<uint32_t>(k), r, s});
-    }
+  const NearPair* near = near_.data();
+  for (std::size_t q = lo; q < hi; ++q) {
+    const NearPair& p = near[q];
+    if (bonded[p.entry] & kBonded) continue;
+    ImageShift s;
+    const Vec3 r = box_.minimum_image(x[p.i], x[p.j], s);
+    if (norm2(r) <= touch2) scratch.found.push_back({p.i, p.j, p.entry, r, s});
   }
 }
 
@@ -479,7 +529,6 @@ ContactLoad System::evaluate_new(const Candidate& cand, double dt_twist, Contact
 // applies the events.
 void System::contact_phase(double dt_twist, int nparts) {
   ScopedTimer t(timers_.contacts);
-  const std::size_t n = particles_.size();
   const bool periodic = box_.periodic, damping = params_.damping > 0;
   on_parts(nparts, [&](int k) {
     ThreadScratch& scratch = scratch_[static_cast<std::size_t>(k)];
@@ -491,7 +540,7 @@ void System::contact_phase(double dt_twist, int nparts) {
       if (damping) evaluate_range<false, true>(lo, hi, dt_twist, scratch);
       else evaluate_range<false, false>(lo, hi, dt_twist, scratch);
     }
-    scan_range(part(n, k, nparts), part(n, k + 1, nparts), scratch);
+    scan_range(part(near_.size(), k, nparts), part(near_.size(), k + 1, nparts), scratch);
   });
   sum_border_loads(nparts);
   apply_events(dt_twist, nparts);
@@ -507,35 +556,42 @@ void System::apply_events(double dt_twist, int nparts) {
   if (!any) return;
   ++counters_.event_steps;
   border_parts_ = 0;
-  // New contacts for touching pairs, in the canonical (i ascending, j ascending) order: the parts
-  // scanned ascending contiguous ranges. Their loads come after all others (highest indices).
-  for (int k = 0; k < nparts; ++k)
-    for (const Candidate& cand : scratch_[static_cast<std::size_t>(k)].found) {
-      ContactState s;
-      ChannelEnergy dis;
-      const ContactLoad load = evaluate_new(cand, dt_twist, s, dis);
-      // A contact made inside a step starts at delta > 0; what the potential skipped is E_create
-      // (PHYSICS.md 2.9, A31), booked as dissipation only if asked (see ContactParams).
-      const double u0 = jkr::energy(2 * params_.r1 - norm(cand.r12));
-      created_ -= u0;
-      if (params_.creation_books_potential) {
-        broken_dissipated_.normal -= u0;
-        particle_books_[cand.i].normal -= 0.5 * u0;
-        particle_books_[cand.j].normal -= 0.5 * u0;
-      }
-      const auto c = static_cast<uint32_t>(contacts_.size());
-      contacts_.add(cand.i, cand.j, s, cand.s);
-      contacts_.dissipated.back() = dis;
-      add_load(static_cast<std::size_t>(cand.i), static_cast<std::size_t>(cand.j), load);
-      bonded_[cand.entry] = 1;
-      if (adj_count_[static_cast<std::size_t>(cand.i)] == adj_width_ || adj_count_[static_cast<std::size_t>(cand.j)] == adj_width_) {
-        rebuild_adjacency();  // a row is full: rebuild wider (the new contact is already in the table)
-      } else {
-        adjacency_append(cand.i, c << 1);
-        adjacency_append(cand.j, (c << 1) | 1u);
-      }
-      ++counters_.contacts_made;
+  // New contacts for touching pairs, in the canonical (i ascending, j ascending) order, whatever the
+  // near list's order and partition. Their loads come after all others (highest indices).
+  std::vector<Candidate>& found = scratch_[0].found;
+  for (int k = 1; k < nparts; ++k) {
+    const auto& more = scratch_[static_cast<std::size_t>(k)].found;
+    found.insert(found.end(), more.begin(), more.end());
+  }
+  std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b) {
+    return a.i != b.i ? a.i < b.i : a.j < b.j;
+  });
+  for (const Candidate& cand : found) {
+    ContactState s;
+    ChannelEnergy dis;
+    const ContactLoad load = evaluate_new(cand, dt_twist, s, dis);
+    // A contact made inside a step starts at delta > 0; what the potential skipped is E_create
+    // (PHYSICS.md 2.9, A31), booked as dissipation only if asked (see ContactParams).
+    const double u0 = jkr::energy(2 * params_.r1 - norm(cand.r12));
+    created_ -= u0;
+    if (params_.creation_books_potential) {
+      broken_dissipated_.normal -= u0;
+      particle_books_[cand.i].normal -= 0.5 * u0;
+      particle_books_[cand.j].normal -= 0.5 * u0;
     }
+    const auto c = static_cast<uint32_t>(contacts_.size());
+    contacts_.add(cand.i, cand.j, s, cand.s);
+    contacts_.dissipated.back() = dis;
+    add_load(static_cast<std::size_t>(cand.i), static_cast<std::size_t>(cand.j), load);
+    bonded_[cand.entry] = static_cast<uint8_t>(bonded_[cand.entry] | kBonded);
+    if (adj_count_[static_cast<std::size_t>(cand.i)] == adj_width_ || adj_count_[static_cast<std::size_t>(cand.j)] == adj_width_) {
+      rebuild_adjacency();  // a row is full: rebuild wider (the new contact is already in the table)
+    } else {
+      adjacency_append(cand.i, c << 1);
+      adjacency_append(cand.j, (c << 1) | 1u);
+    }
+    ++counters_.contacts_made;
+  }
   // Broken contacts: books in ascending order, then removal from the highest index down, each hole
   // filled by the last contact (every removal O(1); a contact moved into a hole is never removed
   // later in the same pass, as all broken ones above it are gone already).
@@ -549,7 +605,7 @@ void System::apply_events(double dt_twist, int nparts) {
     const ChannelEnergy half = contacts_.dissipated[c].scaled(0.5);
     particle_books_[contacts_.pair[c][0]] += half;
     particle_books_[contacts_.pair[c][1]] += half;
-    set_bonded(contacts_.pair[c][0], contacts_.pair[c][1], 0);
+    unbond(contacts_.pair[c][0], contacts_.pair[c][1]);
   }
   for (auto it = all.rbegin(); it != all.rend(); ++it) remove_contact(*it);
   counters_.contacts_broken += static_cast<int64_t>(all.size());
@@ -680,6 +736,7 @@ void System::initialize() {
   }
   rebuild_adjacency();
   mark_bonded();
+  build_near();
   prepare_scratch(nparts);
   on_parts(nparts, [&](int k) {
     const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
@@ -710,6 +767,9 @@ void System::run(int64_t nsteps) {
   const std::size_t n = particles_.size();
   if (torque_new_.size() != n) throw std::logic_error("System::step before initialize");
   const int nparts = team_size();
+  // The particles may have been moved since the last run (set-ups, affine remaps), which the near
+  // list's travel bound does not see: it is rebuilt at the first step.
+  near_valid_ = false;
   prepare_scratch(nparts);
   predict<false>(nparts);
   for (int64_t k = 0; k < nsteps; ++k) {

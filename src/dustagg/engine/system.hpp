@@ -47,6 +47,9 @@ class System {
   // Systems of at most this many particles step on one thread (kParallelMin by default). Results do
   // not depend on it; tests lower it so that small systems exercise the multi-threaded paths.
   void set_parallel_min(std::size_t n) { parallel_min_ = n; neighbors_.set_parallel_min(n); }
+  // The near list's skin (code units; default 0.2 r1): how far particles may move between the
+  // near list's rebuilds. Results do not depend on it (tests vary it); 0 rebuilds it every step.
+  void set_near_skin(double skin) { near_skin_ = skin; near_valid_ = false; }
 
   // Periodic cell side and its rate for the coming step (moving boundaries).
   void set_box(double L, double Ldot);
@@ -102,7 +105,7 @@ class System {
 
   // Counters of the current run, for the bench and its timing breakdown.
   struct Counters {
-    int64_t contacts_made = 0, contacts_broken = 0, event_steps = 0, adjacency_rebuilds = 0;
+    int64_t contacts_made = 0, contacts_broken = 0, event_steps = 0, adjacency_rebuilds = 0, near_builds = 0;
   };
   const Counters& counters() const { return counters_; }
 
@@ -124,6 +127,12 @@ class System {
     std::vector<uint32_t> border;       // particles whose contacts span two threads' ranges
     std::vector<BorderLoad> border_loads;  // loads of the contacts of those, ascending
     double max_disp2 = 0;
+    double max_speed2 = 0;  // largest |v^{n+1/2}|^2 of the part's particles this step
+  };
+  // A neighbour-list pair that may touch before the near list is next rebuilt (see build_near).
+  struct NearPair {
+    int32_t i, j;    // i < j, the list's row and neighbour
+    uint32_t entry;  // index in the neighbour list
   };
 
   int team_size() const;
@@ -141,7 +150,9 @@ class System {
   void apply_events(double dt_twist, int nth);
   void correct(bool correct_velocities, int nth);
   void mark_bonded();
-  void set_bonded(int32_t i, int32_t j, uint8_t value);
+  void build_near();
+  void update_near(bool list_rebuilt, int nparts);
+  void unbond(int32_t i, int32_t j);
   void adjacency_append(int32_t particle, uint32_t entry);
   void adjacency_erase(int32_t particle, uint32_t entry);
   void adjacency_renumber(int32_t particle, uint32_t from, uint32_t to);
@@ -179,9 +190,20 @@ class System {
   std::size_t adj_width_ = 0;
   std::vector<uint16_t> adj_count_;
   std::vector<uint32_t> adj_;
-  // Per neighbour-list entry: 1 when that pair is in the contact table (only the others can touch
-  // anew). Recomputed at every list build, updated with every created or broken contact.
+  // Per neighbour-list entry: kBonded when that pair is in the contact table (only the others can
+  // touch anew), kNear when it is in near_. Recomputed at every list build, updated with every
+  // created or broken contact.
+  static constexpr uint8_t kBonded = 1, kNear = 2;
   std::vector<uint8_t> bonded_;
+  // The unbonded pairs of the neighbour list within touching + near_skin_ at the near list's build,
+  // plus the pairs unbonded since: the only ones that can touch until travel (a bound on how far
+  // any particle has moved since) reaches half the skin. The per-step search for new contacts
+  // scans these instead of the whole list (whose skin is set for rebuild cost, not scan cost).
+  std::vector<NearPair> near_;
+  double near_skin_ = 0;
+  double near_travel_ = 0;
+  double near_L_ = 0;
+  bool near_valid_ = false;
 };
 
 }  // namespace dustagg
