@@ -90,7 +90,17 @@ void System::prepare_scratch(int nparts) {
   }
   const std::size_t nc = contacts_.size();
   contact_bounds_.resize(static_cast<std::size_t>(nparts) + 1);
-  for (int k = 0; k <= nparts; ++k) contact_bounds_[static_cast<std::size_t>(k)] = part(nc, k, nparts);
+  if (balance_.busy.size() != static_cast<std::size_t>(nparts)) {
+    split_.clear();  // equal shares until the first measurement (balance_parts)
+    balance_ = {};
+    balance_.busy.assign(static_cast<std::size_t>(nparts), 0.0);
+    balance_.contacts.assign(static_cast<std::size_t>(nparts), 0.0);
+  }
+  for (int k = 0; k <= nparts; ++k) {
+    std::size_t b = part(nc, k, nparts);
+    if (!split_.empty() && k > 0 && k < nparts) b = std::min(nc, static_cast<std::size_t>(split_[static_cast<std::size_t>(k)] * static_cast<double>(nc)));
+    contact_bounds_[static_cast<std::size_t>(k)] = b;
+  }
   const std::size_t n = particles_.size();
   if (border_.size() != n) border_.assign(n, 0);
   if (torque_new_.size() != n) torque_new_.assign(n, Vec3{});
@@ -532,6 +542,7 @@ void System::contact_phase(double dt_twist, int nparts) {
   const bool periodic = box_.periodic, damping = params_.damping > 0;
   on_parts(nparts, [&](int k) {
     ThreadScratch& scratch = scratch_[static_cast<std::size_t>(k)];
+    const double start = nparts > 1 ? omp_get_wtime() : 0.0;
     const std::size_t lo = contact_bounds_[static_cast<std::size_t>(k)], hi = contact_bounds_[static_cast<std::size_t>(k) + 1];
     if (periodic) {
       if (damping) evaluate_range<true, true>(lo, hi, dt_twist, scratch);
@@ -541,9 +552,53 @@ void System::contact_phase(double dt_twist, int nparts) {
       else evaluate_range<false, false>(lo, hi, dt_twist, scratch);
     }
     scan_range(part(near_.size(), k, nparts), part(near_.size(), k + 1, nparts), scratch);
+    if (nparts > 1) scratch.busy = omp_get_wtime() - start;
   });
+  if (nparts > 1) balance_parts(nparts);
   sum_border_loads(nparts);
   apply_events(dt_twist, nparts);
+}
+
+// Shares of the contact table per part in proportion to each part's measured speed (contacts per
+// second of its evaluation), remeasured every kBalanceSteps steps. The parts' costs differ with
+// where the slipping and breaking contacts lie, and this machine's cores do not always run at
+// the same speed; with equal shares the slower part set the pace. Only the partition follows the
+// clock: the border sums make every particle's sum independent of it, so the results do not.
+void System::balance_parts(int nparts) {
+  for (int k = 0; k < nparts; ++k) {
+    const auto uk = static_cast<std::size_t>(k);
+    balance_.busy[uk] += scratch_[uk].busy;
+    balance_.contacts[uk] += static_cast<double>(contact_bounds_[uk + 1] - contact_bounds_[uk]);
+  }
+  if (++balance_.steps < kBalanceSteps) return;
+  std::vector<double> rate(static_cast<std::size_t>(nparts));
+  double total = 0;
+  for (std::size_t k = 0; k < rate.size(); ++k) {
+    rate[k] = balance_.busy[k] > 0 ? balance_.contacts[k] / balance_.busy[k] : 0.0;
+    total += rate[k];
+  }
+  const std::vector<double> old = split_;
+  bool usable = total > 0;
+  for (const double r : rate) usable = usable && r > 0;
+  if (usable) {
+    split_.assign(rate.size() + 1, 0.0);
+    // Halfway to the measured balance each time: damps the noise of one window's clock.
+    for (std::size_t k = 1; k < rate.size(); ++k) {
+      const double target = split_[k - 1] + rate[k - 1] / total;
+      const double was = old.empty() ? static_cast<double>(k) / static_cast<double>(nparts) : old[k];
+      split_[k] = was + 0.5 * (target - was);
+    }
+    split_.back() = 1.0;
+    // Moving a bound re-derives the border flags (one pass over the adjacency): not for less than
+    // 0.2% of the table.
+    bool moved = old.empty();
+    for (std::size_t k = 1; !moved && k < rate.size(); ++k) moved = std::abs(split_[k] - old[k]) > 2e-3;
+    if (moved) border_parts_ = 0;
+    else split_ = old;
+  }
+  balance_.steps = 0;
+  std::fill(balance_.busy.begin(), balance_.busy.end(), 0.0);
+  std::fill(balance_.contacts.begin(), balance_.contacts.end(), 0.0);
 }
 
 // Creation (canonical order) and removal of contacts found in the contact phase; serial, O(events).

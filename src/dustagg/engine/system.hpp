@@ -128,7 +128,14 @@ class System {
     std::vector<BorderLoad> border_loads;  // loads of the contacts of those, ascending
     double max_disp2 = 0;
     double max_speed2 = 0;  // largest |v^{n+1/2}|^2 of the part's particles this step
+    double busy = 0;        // seconds this step's contact pass took this part
   };
+  // Measurements for the parts' shares of the contact table (balance_parts).
+  struct Balance {
+    int64_t steps = 0;
+    std::vector<double> busy, contacts;
+  };
+  static constexpr int64_t kBalanceSteps = 50;
   // A neighbour-list pair that may touch before the near list is next rebuilt (see build_near).
   struct NearPair {
     int32_t i, j;    // i < j, the list's row and neighbour
@@ -147,6 +154,7 @@ class System {
   void evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, ThreadScratch& scratch);
   void scan_range(std::size_t lo, std::size_t hi, ThreadScratch& scratch) const;
   void sum_border_loads(int nth);
+  void balance_parts(int nparts);
   void apply_events(double dt_twist, int nth);
   void correct(bool correct_velocities, int nth);
   void mark_bonded();
@@ -185,6 +193,8 @@ class System {
   static constexpr uint32_t kNoSlot = 0xFFFFFFFFu;
   std::vector<uint32_t> border_slot_;  // per contact: its index in the merged border loads, or kNoSlot
   std::vector<std::size_t> contact_bounds_;  // this step's partition of the contacts among threads
+  std::vector<double> split_;  // the parts' bounds as fractions of the table; empty: equal shares
+  Balance balance_;
   std::vector<ThreadScratch> scratch_;
   // Adjacency rows of adj_width_ entries; adj_count_[i] of them used.
   std::size_t adj_width_ = 0;
