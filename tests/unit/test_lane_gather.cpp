@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <cstring>
 #include <random>
 #include <vector>
 
@@ -104,3 +105,30 @@ TEST(LaneGather, ContactStatesRoundTripThroughLanesBitForBit) {
 }
 
 }  // namespace
+
+// The loads' (x, y) pairs and the two-component sums: the same doubles and the same sums as
+// Vec3's += and -= (signed zeros included), for every block length.
+TEST(LaneGather, LoadPairsAndSumsAreTheScalarOnesBitForBit) {
+  for (std::size_t nb = 0; nb <= kBlock; ++nb) {
+    const Data d = make(nb + 1, nb, 701 + nb);
+    double x[kBlock] = {}, y[kBlock] = {}, xy[2 * kBlock] = {};
+    for (std::size_t b = 0; b < nb; ++b) {
+      x[b] = d.v[b].x;
+      y[b] = b % 5 == 3 ? -0.0 : d.v[b].y;
+    }
+    dustagg::lanes::pair_xy(x, y, nb, xy);
+    for (std::size_t b = 0; b < nb; ++b) {
+      ASSERT_EQ(std::memcmp(&xy[2 * b], &x[b], sizeof(double)), 0) << "nb " << nb << " lane " << b;
+      ASSERT_EQ(std::memcmp(&xy[2 * b + 1], &y[b], sizeof(double)), 0) << "nb " << nb << " lane " << b;
+      const Vec3 load{x[b], y[b], 0.25 * x[b]};
+      Vec3 sum{0.0, -0.0, d.v[b].z}, diff{-0.0, 0.0, d.v[b].z};
+      Vec3 want_sum = sum, want_diff = diff;
+      want_sum += load;
+      want_diff -= load;
+      dustagg::lanes::add_to(sum, &xy[2 * b], load.z);
+      dustagg::lanes::subtract_from(diff, &xy[2 * b], load.z);
+      ASSERT_EQ(std::memcmp(&sum, &want_sum, sizeof(Vec3)), 0) << "nb " << nb << " lane " << b;
+      ASSERT_EQ(std::memcmp(&diff, &want_diff, sizeof(Vec3)), 0) << "nb " << nb << " lane " << b;
+    }
+  }
+}

@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#if defined(__AVX2__)
+#if defined(__AVX2__) || defined(__SSE2__)
 #include <immintrin.h>
 #endif
 
@@ -206,6 +206,46 @@ template <std::size_t kBlock>
     s.nc_prev = {ncx[b], ncy[b], ncz[b]};
     s.phi = phi[b];
   }
+}
+
+// out[2b], out[2b + 1] = x[b], y[b] for b in [0, nb): the (x, y) halves of lane vectors side by side,
+// so that add_to / subtract_from move two components with one 128-bit access.
+template <std::size_t kBlock>
+[[gnu::always_inline]] inline void pair_xy(const double (&x)[kBlock], const double (&y)[kBlock], std::size_t nb,
+                                           double (&out)[2 * kBlock]) {
+  std::size_t b = 0;
+#if defined(__AVX2__)
+  for (; b + 4 <= nb; b += 4) {
+    const __m256d vx = _mm256_loadu_pd(&x[b]), vy = _mm256_loadu_pd(&y[b]);
+    const __m256d lo = _mm256_unpacklo_pd(vx, vy), hi = _mm256_unpackhi_pd(vx, vy);  // (x0 y0 x2 y2), (x1 y1 x3 y3)
+    _mm256_storeu_pd(&out[2 * b], _mm256_permute2f128_pd(lo, hi, 0x20));
+    _mm256_storeu_pd(&out[2 * b + 4], _mm256_permute2f128_pd(lo, hi, 0x31));
+  }
+#endif
+  for (; b < nb; ++b) {
+    out[2 * b] = x[b];
+    out[2 * b + 1] = y[b];
+  }
+}
+
+// t += (xy[0], xy[1], z) and t -= (xy[0], xy[1], z): the same sums as Vec3's += and -=.
+[[gnu::always_inline]] inline void add_to(Vec3& t, const double* xy, double z) {
+#if defined(__SSE2__)
+  _mm_storeu_pd(&t.x, _mm_add_pd(_mm_loadu_pd(&t.x), _mm_loadu_pd(xy)));
+#else
+  t.x += xy[0];
+  t.y += xy[1];
+#endif
+  t.z += z;
+}
+[[gnu::always_inline]] inline void subtract_from(Vec3& t, const double* xy, double z) {
+#if defined(__SSE2__)
+  _mm_storeu_pd(&t.x, _mm_sub_pd(_mm_loadu_pd(&t.x), _mm_loadu_pd(xy)));
+#else
+  t.x -= xy[0];
+  t.y -= xy[1];
+#endif
+  t.z -= z;
 }
 
 }  // namespace dustagg::lanes

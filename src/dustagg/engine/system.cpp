@@ -282,6 +282,7 @@ struct alignas(64) ContactBlock {
   Lanes3 th1, th2;                           // this step's rotation vectors of particles i and j
   double redo[kBlock];                       // nonzero: renormalise this lane exactly
   double phi[kBlock], phi_new[kBlock], d[kBlock], inv_d[kBlock], t[kBlock], pos[kBlock], fn[kBlock];
+  double f1xy[2 * kBlock], t1xy[2 * kBlock], t2xy[2 * kBlock];  // (x, y) of the loads, lane by lane
   // Nonzero: broken, beyond the elastic limits or beyond the JKR table: the scalar path. A double,
   // not a bool: with SSE2 the compiler vectorises masks only at the width of the data.
   double slow[kBlock];
@@ -377,18 +378,10 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
     }
     lanes::gather_state(state + base, nb, blk.n1.x, blk.n1.y, blk.n1.z, blk.n2.x, blk.n2.y, blk.n2.z, blk.nc_prev.x,
                         blk.nc_prev.y, blk.nc_prev.z, blk.phi);
-    for (std::size_t b = 0; b < nb; ++b) blk.redo[b] = rotate_lane(blk.th1, blk.n1, b) + rotate_lane(blk.th2, blk.n2, b);
-    double redo = 0;  // a max, not a sum: the reduction then vectorises without reassociation
-    for (std::size_t b = 0; b < nb; ++b) redo = std::max(redo, blk.redo[b]);
-    if (redo != 0) [[unlikely]] {
-      for (std::size_t b = 0; b < nb; ++b) {
-        const std::size_t c = base + b;
-        blk.n1.set(b, renormalized(rotation_matrix_step(blk.th1.get(b)) * state[c].n1));
-        blk.n2.set(b, renormalized(rotation_matrix_step(blk.th2.get(b)) * state[c].n2));
-      }
-    }
     // (B) distance, normal (r12 / d by division, not by 1/d: exact for axis-aligned pairs, so that
-    // a head-on collision keeps its tangential books exactly zero), position in the JKR table.
+    // a head-on collision keeps its tangential books exactly zero), position in the JKR table; in
+    // the same loop as the rotations, so that the divisions and roots overlap their arithmetic
+    // (in a loop of their own they kept the divider busy and the rest of the core idle).
     for (std::size_t b = 0; b < nb; ++b) {
       const double d = std::sqrt(blk.r.x[b] * blk.r.x[b] + blk.r.y[b] * blk.r.y[b] + blk.r.z[b] * blk.r.z[b]);
       blk.d[b] = d;
@@ -400,6 +393,16 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
       blk.t[b] = t;
       blk.pos[b] = std::min(t, kBelowTMax) * InverseTable::kInvWidth;  // = t * kInvWidth in the table
       blk.slow[b] = static_cast<double>(d > break_d) + static_cast<double>(!(t < InverseTable::kTMax));
+      blk.redo[b] = rotate_lane(blk.th1, blk.n1, b) + rotate_lane(blk.th2, blk.n2, b);
+    }
+    double redo = 0;  // a max, not a sum: the reduction then vectorises without reassociation
+    for (std::size_t b = 0; b < nb; ++b) redo = std::max(redo, blk.redo[b]);
+    if (redo != 0) [[unlikely]] {
+      for (std::size_t b = 0; b < nb; ++b) {
+        const std::size_t c = base + b;
+        blk.n1.set(b, renormalized(rotation_matrix_step(blk.th1.get(b)) * state[c].n1));
+        blk.n2.set(b, renormalized(rotation_matrix_step(blk.th2.get(b)) * state[c].n2));
+      }
     }
     lanes::jkr_force_lanes(blk.t, blk.pos, nb, blk.fn);
     // (C) the elastic law
@@ -416,51 +419,74 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
       blk.t1.set(b, l.torque1);
       blk.t2.set(b, l.torque2);
     }
-    // (D) the new states of all lanes (rotated pointers, this step's normal and twist), then the
-    // loads; the scalar kernel where needed, from the old normal and twist.
+    // (D) the new states of all lanes (rotated pointers, this step's normal and twist); the scalar
+    // kernel, from the old normal and twist, for the lanes that need it, and the damping force:
+    // their loads go back into the lanes (a broken lane is marked slow = -1 and has none).
     lanes::scatter_state(state + base, nb, blk.n1.x, blk.n1.y, blk.n1.z, blk.n2.x, blk.n2.y, blk.n2.z, blk.nc.x, blk.nc.y,
                          blk.nc.z, blk.phi_new);
+    double any_slow = 0;  // a max, as redo above
+    for (std::size_t b = 0; b < nb; ++b) any_slow = std::max(any_slow, blk.slow[b]);
+    const bool damp = kDamping && p.damping > 0;
+    if (any_slow != 0 || damp) [[unlikely]] {
+      for (std::size_t b = 0; b < nb; ++b) {
+        const std::size_t c = base + b;
+        const auto [i, j] = pair[c];
+        ContactState& st = state[c];
+        const double d = blk.d[b];
+        ContactLoad l;
+        if (blk.slow[b] != 0) {
+          st.nc_prev = blk.nc_prev.get(b);
+          st.phi = blk.phi[b];
+          const ContactGeometry g{blk.nc.get(b), d, two_r1 - d};
+          if (d > break_d) {
+            // Energies stored at the moment of breaking go to their own channels (PHYSICS.md 2.9, A10).
+            dis[c] += contact_energy(p, st, g);
+            scratch.broken.push_back(static_cast<uint32_t>(c));
+            blk.slow[b] = -1;
+            continue;
+          }
+          ContactKinematics k;
+          k.dw_old = blk.dw_old.get(b);
+          k.dw_pred = blk.dw_pred.get(b);
+          if constexpr (kDamping) {
+            k.v_rel_half = vh[i] - vh[j];
+            if constexpr (kPeriodic) k.v_rel_half -= box.Ldot * Vec3(shift[c][0], shift[c][1], shift[c][2]);
+          }
+          const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
+          l = evaluate_contact_kernel<kDamping>(p, g, blk.inv_d[b], fn, k, dt_twist, st, dis[c]);
+        } else {
+          if constexpr (!kDamping) continue;  // (damp is false then)
+          l = {blk.f1.get(b), blk.t1.get(b), blk.t2.get(b)};
+          Vec3 vrel = vh[i] - vh[j];
+          if constexpr (kPeriodic) vrel -= box.Ldot * Vec3(shift[c][0], shift[c][1], shift[c][2]);
+          const damping::Result dr = damping::normal(p.damping, vrel, st.nc_prev);
+          l.force1 += dr.force1;
+          dis[c].damp += dr.power * dt_twist;
+        }
+        blk.f1.set(b, l.force1);
+        blk.t1.set(b, l.torque1);
+        blk.t2.set(b, l.torque2);
+      }
+    }
+    // (E) the loads into the particles' sums (those on the border: listed, summed afterwards)
+    lanes::pair_xy(blk.f1.x, blk.f1.y, nb, blk.f1xy);
+    lanes::pair_xy(blk.t1.x, blk.t1.y, nb, blk.t1xy);
+    lanes::pair_xy(blk.t2.x, blk.t2.y, nb, blk.t2xy);
     for (std::size_t b = 0; b < nb; ++b) {
+      if (blk.slow[b] < 0) [[unlikely]] continue;  // broken
       const std::size_t c = base + b;
       const auto [i, j] = pair[c];
-      ContactState& st = state[c];
-      const double d = blk.d[b];
-      ContactLoad l;
-      if (blk.slow[b] != 0) [[unlikely]] {
-        st.nc_prev = blk.nc_prev.get(b);
-        st.phi = blk.phi[b];
-        const ContactGeometry g{blk.nc.get(b), d, two_r1 - d};
-        if (d > break_d) {
-          // Energies stored at the moment of breaking go to their own channels (PHYSICS.md 2.9, A10).
-          dis[c] += contact_energy(p, st, g);
-          scratch.broken.push_back(static_cast<uint32_t>(c));
-          continue;
-        }
-        ContactKinematics k;
-        k.dw_old = blk.dw_old.get(b);
-        k.dw_pred = blk.dw_pred.get(b);
-        if constexpr (kDamping) {
-          k.v_rel_half = vh[i] - vh[j];
-          if constexpr (kPeriodic) k.v_rel_half -= box.Ldot * Vec3(shift[c][0], shift[c][1], shift[c][2]);
-        }
-        const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
-        l = evaluate_contact_kernel<kDamping>(p, g, blk.inv_d[b], fn, k, dt_twist, st, dis[c]);
-      } else {
-        l = {blk.f1.get(b), blk.t1.get(b), blk.t2.get(b)};
-        if constexpr (kDamping) {
-          if (p.damping > 0) {
-            Vec3 vrel = vh[i] - vh[j];
-            if constexpr (kPeriodic) vrel -= box.Ldot * Vec3(shift[c][0], shift[c][1], shift[c][2]);
-            const damping::Result dr = damping::normal(p.damping, vrel, st.nc_prev);
-            l.force1 += dr.force1;
-            dis[c].damp += dr.power * dt_twist;
-          }
-        }
-      }
       const uint8_t bi = border[i], bj = border[j];
-      if (!bi) { f_new[i] += l.force1; m_new[i] += l.torque1; }
-      if (!bj) { f_new[j] -= l.force1; m_new[j] += l.torque2; }
-      if (bi | bj) [[unlikely]] scratch.border_loads.push_back({static_cast<uint32_t>(c), l});
+      if (!bi) {
+        lanes::add_to(f_new[i], &blk.f1xy[2 * b], blk.f1.z[b]);
+        lanes::add_to(m_new[i], &blk.t1xy[2 * b], blk.t1.z[b]);
+      }
+      if (!bj) {
+        lanes::subtract_from(f_new[j], &blk.f1xy[2 * b], blk.f1.z[b]);
+        lanes::add_to(m_new[j], &blk.t2xy[2 * b], blk.t2.z[b]);
+      }
+      if (bi | bj) [[unlikely]]
+        scratch.border_loads.push_back({static_cast<uint32_t>(c), {blk.f1.get(b), blk.t1.get(b), blk.t2.get(b)}});
     }
   }
 }
