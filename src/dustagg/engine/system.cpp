@@ -222,18 +222,30 @@ void System::build_near() {
   const double reach2 = reach * reach;
   const Vec3* x = particles_.x.data();
   uint8_t* bonded = bonded_.data();
-  near_.clear();
-  for (std::size_t i = 0, n = particles_.size(); i < n; ++i) {
-    const std::size_t end = neighbors_.end(i);
-    for (std::size_t k = neighbors_.begin(i); k < end; ++k) {
-      bonded[k] = static_cast<uint8_t>(bonded[k] & ~kNear);
-      if (bonded[k] & kBonded) continue;
-      const int32_t j = neighbors_.neighbor(k);
-      if (norm2(box_.minimum_image(x[i], x[j])) <= reach2) {
-        near_.push_back({static_cast<int32_t>(i), j, static_cast<uint32_t>(k)});
-        bonded[k] = static_cast<uint8_t>(bonded[k] | kNear);
+  const std::size_t n = particles_.size();
+  const int nparts = team_size();
+  if (near_parts_.size() < static_cast<std::size_t>(nparts)) near_parts_.resize(static_cast<std::size_t>(nparts));
+  // Parts of contiguous rows, concatenated in part order: the canonical order for any team.
+  on_parts(nparts, [&](int part_k) {
+    std::vector<NearPair>& out = near_parts_[static_cast<std::size_t>(part_k)];
+    out.clear();
+    for (std::size_t i = part(n, part_k, nparts), hi = part(n, part_k + 1, nparts); i < hi; ++i) {
+      const std::size_t end = neighbors_.end(i);
+      for (std::size_t k = neighbors_.begin(i); k < end; ++k) {
+        bonded[k] = static_cast<uint8_t>(bonded[k] & ~kNear);
+        if (bonded[k] & kBonded) continue;
+        const int32_t j = neighbors_.neighbor(k);
+        if (norm2(box_.minimum_image(x[i], x[j])) <= reach2) {
+          out.push_back({static_cast<int32_t>(i), j, static_cast<uint32_t>(k)});
+          bonded[k] = static_cast<uint8_t>(bonded[k] | kNear);
+        }
       }
     }
+  });
+  near_.clear();
+  for (int k = 0; k < nparts; ++k) {
+    const auto& more = near_parts_[static_cast<std::size_t>(k)];
+    near_.insert(near_.end(), more.begin(), more.end());
   }
   near_travel_ = 0;
   near_L_ = box_.L;
@@ -258,14 +270,20 @@ void System::unbond(int32_t i, int32_t j) {
 }
 
 // The bonded flags of the list's pairs that are in the contact table (the near list follows).
+// Each contact sets its own entry: the parts write distinct bytes.
 void System::mark_bonded() {
   bonded_.assign(neighbors_.pair_count(), 0);
-  for (const auto& p : contacts_.pair) {
-    const int32_t a = std::min(p[0], p[1]), b = std::max(p[0], p[1]);
-    const std::size_t end = neighbors_.end(static_cast<std::size_t>(a));
-    for (std::size_t k = neighbors_.begin(static_cast<std::size_t>(a)); k < end; ++k)
-      if (neighbors_.neighbor(k) == b) { bonded_[k] = kBonded; break; }
-  }
+  const auto* pair = contacts_.pair.data();
+  const std::size_t nc = contacts_.size();
+  const int nparts = team_size();
+  on_parts(nparts, [&](int part_k) {
+    for (std::size_t c = part(nc, part_k, nparts), hi = part(nc, part_k + 1, nparts); c < hi; ++c) {
+      const int32_t a = std::min(pair[c][0], pair[c][1]), b = std::max(pair[c][0], pair[c][1]);
+      const std::size_t end = neighbors_.end(static_cast<std::size_t>(a));
+      for (std::size_t k = neighbors_.begin(static_cast<std::size_t>(a)); k < end; ++k)
+        if (neighbors_.neighbor(k) == b) { bonded_[k] = kBonded; break; }
+    }
+  });
   near_valid_ = false;
 }
 

@@ -210,6 +210,7 @@ class System {
   // any particle has moved since) reaches half the skin. The per-step search for new contacts
   // scans these instead of the whole list (whose skin is set for rebuild cost, not scan cost).
   std::vector<NearPair> near_;
+  std::vector<std::vector<NearPair>> near_parts_;  // build_near's per-part scratch
   double near_skin_ = 0;
   double near_travel_ = 0;
   double near_L_ = 0;
