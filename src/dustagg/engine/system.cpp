@@ -88,7 +88,7 @@ void System::prepare_scratch(int nparts) {
     s.max_disp2 = 0;
     s.max_speed2 = 0;
   }
-  const std::size_t nc = contacts_.size();
+  const std::size_t nc = contacts_.size(), n = particles_.size();
   contact_bounds_.resize(static_cast<std::size_t>(nparts) + 1);
   if (balance_.busy.size() != static_cast<std::size_t>(nparts)) {
     split_.clear();  // equal shares until the first measurement (balance_parts)
@@ -101,7 +101,22 @@ void System::prepare_scratch(int nparts) {
     if (!split_.empty() && k > 0 && k < nparts) b = std::min(nc, static_cast<std::size_t>(split_[static_cast<std::size_t>(k)] * static_cast<double>(nc)));
     contact_bounds_[static_cast<std::size_t>(k)] = b;
   }
-  const std::size_t n = particles_.size();
+  // The particles' parts (predictor, corrector, border flags) follow the contacts' parts: part k
+  // starts at the first particle of its first contact (the table is in particle order, up to the
+  // drift between sorts). Each thread then integrates the particles whose contact data it has
+  // just touched, still in its core's cache; with equal halves instead, the particles between the
+  // two bounds came from the other core, and the thread with the larger share of them ran its
+  // integration up to twice as long. It also gives a slower core fewer particles, as it has fewer
+  // contacts (balance_parts). Any contiguous ascending partition gives the same results.
+  particle_bounds_.resize(static_cast<std::size_t>(nparts) + 1);
+  particle_bounds_[0] = 0;
+  for (int k = 1; k < nparts; ++k) {
+    const std::size_t c = contact_bounds_[static_cast<std::size_t>(k)];
+    std::size_t b = c < nc ? static_cast<std::size_t>(std::min(contacts_.pair[c][0], contacts_.pair[c][1])) : n;
+    b = std::clamp(b, particle_bounds_[static_cast<std::size_t>(k) - 1], n);
+    particle_bounds_[static_cast<std::size_t>(k)] = b;
+  }
+  particle_bounds_[static_cast<std::size_t>(nparts)] = n;
   if (border_.size() != n) border_.assign(n, 0);
   if (torque_new_.size() != n) torque_new_.assign(n, Vec3{});
 }
@@ -160,7 +175,7 @@ void System::predict(int nparts) {
   // contact, and re-deriving them read a row of the adjacency per particle in this memory-bound pass.
   const bool remark = border_parts_ != nparts;
   on_parts(nparts, [&](int k) {
-    const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
+    const std::size_t lo = particle_bounds_[static_cast<std::size_t>(k)], hi = particle_bounds_[static_cast<std::size_t>(k) + 1];
     double max2 = 0, speed2 = 0;
     for (std::size_t i = lo; i < hi; ++i) {
       if constexpr (kCorrectFirst) correct_particle(v[i], w[i], f[i], m_old[i], m[i], hdt, spin_c);
@@ -801,7 +816,6 @@ void System::correct(bool correct_velocities, int nparts) {
   ScopedTimer t(timers_.integration);
   std::swap(particles_.torque, torque_new_);
   if (!correct_velocities) return;
-  const std::size_t n = particles_.size();
   const double half_dt = 0.5 * dt_, spin_c = half_dt * (1.0 / params_.I1);
   Vec3* v = particles_.v.data();
   Vec3* w = particles_.omega.data();
@@ -809,7 +823,7 @@ void System::correct(bool correct_velocities, int nparts) {
   const Vec3* m_old = torque_new_.data();
   const Vec3* m_new = particles_.torque.data();
   on_parts(nparts, [&](int k) {
-    const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
+    const std::size_t lo = particle_bounds_[static_cast<std::size_t>(k)], hi = particle_bounds_[static_cast<std::size_t>(k) + 1];
     for (std::size_t i = lo; i < hi; ++i) correct_particle(v[i], w[i], f[i], m_old[i], m_new[i], half_dt, spin_c);
   });
 }
@@ -838,7 +852,7 @@ void System::initialize() {
   build_near();
   prepare_scratch(nparts);
   on_parts(nparts, [&](int k) {
-    const std::size_t lo = part(n, k, nparts), hi = part(n, k + 1, nparts);
+    const std::size_t lo = particle_bounds_[static_cast<std::size_t>(k)], hi = particle_bounds_[static_cast<std::size_t>(k) + 1];
     std::fill(particles_.force.begin() + static_cast<std::ptrdiff_t>(lo), particles_.force.begin() + static_cast<std::ptrdiff_t>(hi), Vec3{});
     mark_border(lo, hi, nparts, scratch_[static_cast<std::size_t>(k)]);
   });

@@ -193,6 +193,7 @@ class System {
   static constexpr uint32_t kNoSlot = 0xFFFFFFFFu;
   std::vector<uint32_t> border_slot_;  // per contact: its index in the merged border loads, or kNoSlot
   std::vector<std::size_t> contact_bounds_;  // this step's partition of the contacts among threads
+  std::vector<std::size_t> particle_bounds_;  // the particles' partition, following the contacts'
   std::vector<double> split_;  // the parts' bounds as fractions of the table; empty: equal shares
   Balance balance_;
   std::vector<ThreadScratch> scratch_;
