@@ -177,9 +177,17 @@ void System::predict(int nparts) {
   on_parts(nparts, [&](int k) {
     const std::size_t lo = particle_bounds_[static_cast<std::size_t>(k)], hi = particle_bounds_[static_cast<std::size_t>(k) + 1];
     double max2 = 0, speed2 = 0;
+    // Each particle's state in locals, read once and written once: through the arrays' pointers,
+    // which may alias for all the compiler knows, every store forced the later loads again.
     for (std::size_t i = lo; i < hi; ++i) {
-      if constexpr (kCorrectFirst) correct_particle(v[i], w[i], f[i], m_old[i], m[i], hdt, spin_c);
-      Vec3 vh = v[i] + hdt * f[i];
+      const Vec3 fi = f[i];
+      Vec3 vi = v[i];
+      if constexpr (kCorrectFirst) {
+        Vec3 wi = w[i];
+        correct_particle(vi, wi, fi, m_old[i], m[i], hdt, spin_c);
+        w[i] = wi;
+      }
+      Vec3 vh = vi + hdt * fi;
       Vec3 xi = x[i] + dt * vh;
       speed2 = std::max(speed2, norm2(vh));  // before the wrap: the particle's own motion
       if (box.periodic) {
