@@ -9,6 +9,7 @@
 #include <cstring>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "dustagg/build/compress.hpp"
 #include "dustagg/collide/two_body.hpp"
@@ -196,6 +197,49 @@ TEST(Run, NearListSkinDoesNotChangeResults) {
       expect_bitwise_equal(s, every_step);
     }
   }
+}
+
+TEST(Run, NearListRebuiltAfterParticlesAreMovedBetweenRuns) {
+  // A driver may move particles between runs through particles() (set-ups, remaps), which the
+  // near list's travel bound does not see. Two particles 2.21-2.3 r1 apart (outside the near list,
+  // inside the neighbour list) are moved into touch between two runs, by less than the neighbour
+  // list's own check would notice: the next run must make that contact, as the near list rebuilt
+  // every step does, bit for bit.
+  const double r1 = tsupport::ice_params().r1;
+  auto moved = [&](double near_skin, int64_t& made_after) {
+    System s = collision(0.1);
+    s.set_parallel_min(0);
+    s.set_near_skin(near_skin);
+    s.run(50);
+    const Particles& p = std::as_const(s).particles();
+    auto bonded = [&](int32_t i, int32_t j) {
+      for (const auto& q : s.contacts().pair)
+        if ((q[0] == i && q[1] == j) || (q[0] == j && q[1] == i)) return true;
+      return false;
+    };
+    int32_t a = -1, b = -1;
+    for (int32_t i = 0; a < 0 && i < static_cast<int32_t>(p.size()); ++i)
+      for (int32_t j = i + 1; j < static_cast<int32_t>(p.size()); ++j) {
+        const double d = norm(p.x[static_cast<std::size_t>(i)] - p.x[static_cast<std::size_t>(j)]);
+        if (d > 2.21 * r1 && d < 2.3 * r1 && !bonded(i, j)) { a = i; b = j; break; }
+      }
+    EXPECT_GE(a, 0) << "no pair to move";
+    if (a < 0) return s;
+    Particles& q = s.particles();
+    const Vec3 r = q.x[static_cast<std::size_t>(a)] - q.x[static_cast<std::size_t>(b)];
+    const Vec3 step = (0.5 * (norm(r) - 1.99 * r1) / norm(r)) * r;
+    q.x[static_cast<std::size_t>(a)] -= step;
+    q.x[static_cast<std::size_t>(b)] += step;
+    const int64_t made_before = s.counters().contacts_made;
+    s.run(20);
+    made_after = s.counters().contacts_made - made_before;
+    return s;
+  };
+  int64_t made_every = 0, made_default = 0;
+  const System every_step = moved(0, made_every), default_skin = moved(0.2 * r1, made_default);
+  EXPECT_GT(made_every, 0);
+  EXPECT_EQ(made_default, made_every);
+  expect_bitwise_equal(default_skin, every_step);
 }
 
 TEST(Threads, ContactOrderRestoredOnScheduleWithoutThreadDependence) {

@@ -888,9 +888,6 @@ void System::run(int64_t nsteps) {
   const std::size_t n = particles_.size();
   if (torque_new_.size() != n) throw std::logic_error("System::step before initialize");
   const int nparts = team_size();
-  // The particles may have been moved since the last run (set-ups, affine remaps), which the near
-  // list's travel bound does not see: it is rebuilt at the first step.
-  near_valid_ = false;
   prepare_scratch(nparts);
   predict<false>(nparts);
   for (int64_t k = 0; k < nsteps; ++k) {

@@ -29,7 +29,9 @@ class System {
   System() = default;
   System(const ContactParams& params, double dt, const Box& box = {});
 
-  Particles& particles() { return particles_; }
+  // Mutable access may move particles behind the near list's travel bound: it is rebuilt at the
+  // next step (cheap next to a run; the const accessor does not).
+  Particles& particles() { near_valid_ = false; return particles_; }
   const Particles& particles() const { return particles_; }
   ContactTable& contacts() { return contacts_; }
   const ContactTable& contacts() const { return contacts_; }
