@@ -24,6 +24,7 @@ namespace {
 // Contacts are made at touching, with a tolerance so that exactly touching bonds of a BCCA
 // (d = 2 r1 up to round-off) count as in contact (PHYSICS.md 2.2).
 constexpr double kTouchTolerance = 1e-10;
+inline double touch_distance2(double r1) { return 4 * r1 * r1 * (1 + kTouchTolerance); }
 // Adjacency rows: at least this wide, and this much slack above the largest coordination when
 // (re)built, so that rows overflow (and force a rebuild) only rarely.
 constexpr std::size_t kMinAdjacencyWidth = 8;
@@ -33,6 +34,15 @@ constexpr std::size_t kAdjacencySlack = 2;
 // part collects, concatenated in part order, is in ascending item order for any number of parts.
 inline std::size_t part(std::size_t n, int t, int nparts) {
   return n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nparts);
+}
+
+// Appends the lists (*list)(k) of the parts k = first .. nparts-1 to `into`, in part order.
+template <class T, class List>
+void append_parts(std::vector<T>& into, int first, int nparts, List list) {
+  for (int k = first; k < nparts; ++k) {
+    const std::vector<T>& more = list(k);
+    into.insert(into.end(), more.begin(), more.end());
+  }
 }
 
 // Runs body(k) for the parts k = 0 .. nparts-1 on a team of up to nparts threads (one part per
@@ -240,8 +250,7 @@ void System::update_near(bool list_rebuilt, int nparts) {
 // any other unbonded pair of the list stays apart until the travel bound reaches half the skin.
 // In canonical order (i ascending, j ascending); pairs unbonded later are appended (unbond).
 void System::build_near() {
-  const double touch = 2 * params_.r1 * std::sqrt(1 + kTouchTolerance);
-  const double reach = touch + near_skin_ * (1 + 1e-6);
+  const double reach = std::sqrt(touch_distance2(params_.r1)) + near_skin_ * (1 + 1e-6);
   const double reach2 = reach * reach;
   const Vec3* x = particles_.x.data();
   uint8_t* bonded = bonded_.data();
@@ -266,10 +275,7 @@ void System::build_near() {
     }
   });
   near_.clear();
-  for (int k = 0; k < nparts; ++k) {
-    const auto& more = near_parts_[static_cast<std::size_t>(k)];
-    near_.insert(near_.end(), more.begin(), more.end());
-  }
+  append_parts(near_, 0, nparts, [&](int k) -> const auto& { return near_parts_[static_cast<std::size_t>(k)]; });
   near_travel_ = 0;
   near_L_ = box_.L;
   near_valid_ = true;
@@ -279,17 +285,22 @@ void System::build_near() {
 // The pair (i, j) is no longer in contact: it may touch anew, so it joins the near list (if the
 // neighbour list holds it; if not, it is beyond the list's reach until the next build).
 void System::unbond(int32_t i, int32_t j) {
+  const std::size_t k = list_entry(i, j);
+  if (k == kNoEntry) return;
+  bonded_[k] = static_cast<uint8_t>(bonded_[k] & ~kBonded);
+  if (!(bonded_[k] & kNear)) {
+    near_.push_back({std::min(i, j), std::max(i, j), static_cast<uint32_t>(k)});
+    bonded_[k] = static_cast<uint8_t>(bonded_[k] | kNear);
+  }
+}
+
+// The neighbour-list entry of the pair (i, j) (its row is the smaller index), or kNoEntry.
+std::size_t System::list_entry(int32_t i, int32_t j) const {
   const int32_t a = std::min(i, j), b = std::max(i, j);
   const std::size_t end = neighbors_.end(static_cast<std::size_t>(a));
   for (std::size_t k = neighbors_.begin(static_cast<std::size_t>(a)); k < end; ++k)
-    if (neighbors_.neighbor(k) == b) {
-      bonded_[k] = static_cast<uint8_t>(bonded_[k] & ~kBonded);
-      if (!(bonded_[k] & kNear)) {
-        near_.push_back({a, b, static_cast<uint32_t>(k)});
-        bonded_[k] = static_cast<uint8_t>(bonded_[k] | kNear);
-      }
-      return;
-    }
+    if (neighbors_.neighbor(k) == b) return k;
+  return kNoEntry;
 }
 
 // The bonded flags of the list's pairs that are in the contact table (the near list follows).
@@ -301,10 +312,8 @@ void System::mark_bonded() {
   const int nparts = team_size();
   on_parts(nparts, [&](int part_k) {
     for (std::size_t c = part(nc, part_k, nparts), hi = part(nc, part_k + 1, nparts); c < hi; ++c) {
-      const int32_t a = std::min(pair[c][0], pair[c][1]), b = std::max(pair[c][0], pair[c][1]);
-      const std::size_t end = neighbors_.end(static_cast<std::size_t>(a));
-      for (std::size_t k = neighbors_.begin(static_cast<std::size_t>(a)); k < end; ++k)
-        if (neighbors_.neighbor(k) == b) { bonded_[k] = kBonded; break; }
+      const std::size_t k = list_entry(pair[c][0], pair[c][1]);
+      if (k != kNoEntry) bonded_[k] = kBonded;
     }
   });
   near_valid_ = false;
@@ -534,7 +543,7 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
 
 // Pairs of the near list [lo, hi) that are not in contact but touch now, in near-list order.
 void System::scan_range(std::size_t lo, std::size_t hi, ThreadScratch& scratch) const {
-  const double touch2 = 4 * params_.r1 * params_.r1 * (1 + kTouchTolerance);
+  const double touch2 = touch_distance2(params_.r1);
   const Vec3* x = particles_.x.data();
   const uint8_t* bonded = bonded_.data();
   const NearPair* near = near_.data();
@@ -551,10 +560,7 @@ void System::scan_range(std::size_t lo, std::size_t hi, ThreadScratch& scratch) 
 void System::sum_border_loads(int nparts) {
   if (nparts <= 1) return;
   std::vector<BorderLoad>& all = scratch_[0].border_loads;
-  for (int k = 1; k < nparts; ++k) {
-    const auto& more = scratch_[static_cast<std::size_t>(k)].border_loads;
-    all.insert(all.end(), more.begin(), more.end());
-  }
+  append_parts(all, 1, nparts, [&](int k) -> const auto& { return scratch_[static_cast<std::size_t>(k)].border_loads; });
   // Slot of each contact's load in `all`, for O(1) lookups (a binary search per adjacency entry
   // was the serial bottleneck when many particles are border ones); reset to kNoSlot afterwards.
   if (border_slot_.size() < contacts_.size()) border_slot_.resize(contacts_.size(), kNoSlot);
@@ -681,10 +687,7 @@ void System::apply_events(double dt_twist, int nparts) {
   // New contacts for touching pairs, in the canonical (i ascending, j ascending) order, whatever the
   // near list's order and partition. Their loads come after all others (highest indices).
   std::vector<Candidate>& found = scratch_[0].found;
-  for (int k = 1; k < nparts; ++k) {
-    const auto& more = scratch_[static_cast<std::size_t>(k)].found;
-    found.insert(found.end(), more.begin(), more.end());
-  }
+  append_parts(found, 1, nparts, [&](int k) -> const auto& { return scratch_[static_cast<std::size_t>(k)].found; });
   std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b) {
     return a.i != b.i ? a.i < b.i : a.j < b.j;
   });
@@ -718,10 +721,7 @@ void System::apply_events(double dt_twist, int nparts) {
   // filled by the last contact (every removal O(1); a contact moved into a hole is never removed
   // later in the same pass, as all broken ones above it are gone already).
   std::vector<uint32_t>& all = scratch_[0].broken;
-  for (int k = 1; k < nparts; ++k) {
-    const auto& more = scratch_[static_cast<std::size_t>(k)].broken;
-    all.insert(all.end(), more.begin(), more.end());
-  }
+  append_parts(all, 1, nparts, [&](int k) -> const auto& { return scratch_[static_cast<std::size_t>(k)].broken; });
   for (const uint32_t c : all) {
     broken_dissipated_ += contacts_.dissipated[c];
     const ChannelEnergy half = contacts_.dissipated[c].scaled(0.5);

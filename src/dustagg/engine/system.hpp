@@ -163,6 +163,8 @@ class System {
   void build_near();
   void update_near(bool list_rebuilt, int nparts);
   void unbond(int32_t i, int32_t j);
+  static constexpr std::size_t kNoEntry = static_cast<std::size_t>(-1);
+  std::size_t list_entry(int32_t i, int32_t j) const;
   void adjacency_append(int32_t particle, uint32_t entry);
   void adjacency_erase(int32_t particle, uint32_t entry);
   void adjacency_renumber(int32_t particle, uint32_t from, uint32_t to);
