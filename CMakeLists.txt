@@ -37,18 +37,30 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # Neither flag changes a result: std::sqrt without the errno branch, and selects that may be
 # evaluated on all lanes. Together they let the contact loops vectorise (docs/performance.md).
 add_compile_options(-fno-math-errno -fno-trapping-math)
-# Vector units for the contact loops: x86-64-v3 (AVX2, FMA; every x86 server since 2013-2017) when
-# the building machine has them. Not -march=native: AVX-512 code gains little over AVX2 in these
-# loops, runs on fewer nodes of a mixed cluster, and valgrind cannot execute it. -ffp-contract=off
-# keeps every result bit-identical to a portable build (no fused multiply-adds), so pinned
-# regression values and checkpoints stay valid across machines. DUSTAGG_ARCH="" turns it off;
-# any -march value may be given instead.
-set(DUSTAGG_ARCH "auto" CACHE STRING "-march for the build: auto (x86-64-v3 where the host has AVX2+FMA), empty for none, or a value")
+# Vector units for the contact loops, chosen from the building machine's flags (auto):
+#   AVX-512 (F, CD, BW, DQ, VL): x86-64-v4 with 512-bit vectors. GCC's default for v4 keeps loops at
+#     256 bits (to spare Intel cores of 2017-2019 their AVX-512 clock drop); at 512 bits the contact
+#     pass does 8 contacts per instruction instead of 4: 1.17x on this project's AMD EPYC host, one and
+#     two threads (docs/performance.md). With 256-bit vectors v4 gained 1.02x over v3.
+#   AVX2 + FMA + BMI2: x86-64-v3 (every x86 server since 2013-2017).
+# -ffp-contract=off keeps every result bit-identical to a portable build (no fused multiply-adds;
+# the vector width does not change an element-wise IEEE result), so pinned regression values and
+# checkpoints stay valid across machines and across these choices. The binary runs only on
+# machines with the builder's vector units: on a mixed cluster, build on the oldest node kind or
+# give DUSTAGG_ARCH=x86-64-v3. valgrind (3.19) cannot execute AVX-512: DUSTAGG_ARCH=x86-64-v3 for
+# memcheck runs. DUSTAGG_ARCH="" turns it all off; any -march value may be given instead.
+set(DUSTAGG_ARCH "auto" CACHE STRING "-march for the build: auto (x86-64-v4 at 512 bits where the host has AVX-512, else x86-64-v3 where it has AVX2+FMA), empty for none, or a value")
 set(_dustagg_march "")
+set(_dustagg_vector_options "")
 if(DUSTAGG_ARCH STREQUAL "auto")
   if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND EXISTS /proc/cpuinfo)
     file(STRINGS /proc/cpuinfo _dustagg_flags REGEX "^flags" LIMIT_COUNT 1)
-    if(_dustagg_flags MATCHES " avx2" AND _dustagg_flags MATCHES " fma" AND _dustagg_flags MATCHES " bmi2")
+    set(_dustagg_flags "${_dustagg_flags} ")
+    if(_dustagg_flags MATCHES " avx512f " AND _dustagg_flags MATCHES " avx512cd " AND _dustagg_flags MATCHES " avx512bw "
+       AND _dustagg_flags MATCHES " avx512dq " AND _dustagg_flags MATCHES " avx512vl ")
+      set(_dustagg_march "x86-64-v4")
+      set(_dustagg_vector_options "-mprefer-vector-width=512")
+    elseif(_dustagg_flags MATCHES " avx2 " AND _dustagg_flags MATCHES " fma " AND _dustagg_flags MATCHES " bmi2 ")
       set(_dustagg_march "x86-64-v3")
     endif()
   endif()
@@ -56,8 +68,8 @@ elseif(NOT DUSTAGG_ARCH STREQUAL "")
   set(_dustagg_march "${DUSTAGG_ARCH}")
 endif()
 if(_dustagg_march)
-  message(STATUS "dustagg: -march=${_dustagg_march} -ffp-contract=off")
-  add_compile_options(-march=${_dustagg_march} -ffp-contract=off)
+  message(STATUS "dustagg: -march=${_dustagg_march} ${_dustagg_vector_options} -ffp-contract=off")
+  add_compile_options(-march=${_dustagg_march} ${_dustagg_vector_options} -ffp-contract=off)
 endif()
 
 add_subdirectory(src/dustagg)
