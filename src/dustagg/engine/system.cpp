@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -338,6 +339,15 @@ struct alignas(64) ContactBlock {
   double slow[kBlock];
 };
 
+// Whether any of the lanes' flags [0, nb) is nonzero. The flags are sums of 0.0 and 1.0, never
+// -0.0, so a bit is set exactly where a flag is nonzero; an integer OR vectorises, where a floating
+// max or sum does not without reassociating (GCC left both scalar).
+[[gnu::always_inline]] inline bool any_nonzero(const double (&flags)[kBlock], std::size_t nb) {
+  uint64_t bits = 0;
+  for (std::size_t b = 0; b < nb; ++b) bits |= std::bit_cast<uint64_t>(flags[b]);
+  return bits != 0;
+}
+
 // Lane b of n <- R n with R = rotation_matrix_step(theta) of the lane's theta (vec3.hpp; the same
 // operations in the same order), renormalised by the Newton step of renormalized(). Returns 1
 // where that is not what the scalar code does (the caller redoes the block exactly): theta beyond
@@ -445,9 +455,7 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
       blk.slow[b] = static_cast<double>(d > break_d) + static_cast<double>(!(t < InverseTable::kTMax));
       blk.redo[b] = rotate_lane(blk.th1, blk.n1, b) + rotate_lane(blk.th2, blk.n2, b);
     }
-    double redo = 0;  // a max, not a sum: the reduction then vectorises without reassociation
-    for (std::size_t b = 0; b < nb; ++b) redo = std::max(redo, blk.redo[b]);
-    if (redo != 0) [[unlikely]] {
+    if (any_nonzero(blk.redo, nb)) [[unlikely]] {
       for (std::size_t b = 0; b < nb; ++b) {
         const std::size_t c = base + b;
         blk.n1.set(b, renormalized(rotation_matrix_step(blk.th1.get(b)) * state[c].n1));
@@ -474,10 +482,8 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
     // their loads go back into the lanes (a broken lane is marked slow = -1 and has none).
     lanes::scatter_state(state + base, nb, blk.n1.x, blk.n1.y, blk.n1.z, blk.n2.x, blk.n2.y, blk.n2.z, blk.nc.x, blk.nc.y,
                          blk.nc.z, blk.phi_new);
-    double any_slow = 0;  // a max, as redo above
-    for (std::size_t b = 0; b < nb; ++b) any_slow = std::max(any_slow, blk.slow[b]);
     const bool damp = kDamping && p.damping > 0;
-    if (any_slow != 0 || damp) [[unlikely]] {
+    if (any_nonzero(blk.slow, nb) || damp) [[unlikely]] {
       for (std::size_t b = 0; b < nb; ++b) {
         const std::size_t c = base + b;
         const auto [i, j] = pair[c];
