@@ -15,6 +15,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "dustagg/engine/contact_order.hpp"
 #include "dustagg/engine/deterministic_sum.hpp"
 #include "dustagg/engine/lane_gather.hpp"
 #include "dustagg/engine/lane_jkr.hpp"
@@ -803,22 +804,7 @@ void System::rebuild_adjacency() {
 }
 
 void System::sort_contacts() {
-  const std::size_t nc = contacts_.size();
-  std::vector<uint32_t> order(nc);
-  std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-    return pair_order_key(contacts_.pair[a]) < pair_order_key(contacts_.pair[b]);
-  });
-  ContactTable sorted;
-  sorted.pair.reserve(nc); sorted.state.reserve(nc); sorted.shift.reserve(nc);
-  sorted.dissipated.reserve(nc);
-  for (const uint32_t c : order) {
-    sorted.pair.push_back(contacts_.pair[c]);
-    sorted.state.push_back(contacts_.state[c]);
-    sorted.shift.push_back(contacts_.shift[c]);
-    sorted.dissipated.push_back(contacts_.dissipated[c]);
-  }
-  contacts_ = std::move(sorted);
+  permute(contacts_, canonical_order(contacts_.pair));
   if (particles_.size() > 0) rebuild_adjacency();
 }
 
