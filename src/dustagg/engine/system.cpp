@@ -160,17 +160,57 @@ void System::mark_border(std::size_t lo, std::size_t hi, int nparts, ThreadScrat
   }
 }
 
+// The predictor's update of ne coordinates (x, y and z alike, particle after particle): for each,
+// kCorrectFirst: the corrector v += dt/2 F, w += dt/(2 I1) (M^n + M^{n+1}) (correct_particle);
+// then v^{n+1/2} = v + dt/2 F, x += dt v^{n+1/2}, the periodic wrap (kPeriodic: v^{n+1/2} before
+// the wrap kept in v_pre), and F and the new torque sums cleared. m_prev holds M^n (kCorrectFirst)
+// and becomes the cleared sums. The same operations, in the same order, as on each particle's
+// Vec3 (operator+ and * act per component), so the same bits; over the flat coordinates the loop
+// vectorises, where the per-particle loop did not.
+namespace {
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays as flat coordinates");
+// Particles per chunk of the predictor: its seven streams' chunks stay within the first cache.
+constexpr std::size_t kPredictChunk = 128;
+template <bool kCorrectFirst, bool kPeriodic>
+[[gnu::always_inline]] inline void advance_coordinates(std::size_t ne, double* __restrict x, double* __restrict v,
+                                                       double* __restrict w, double* __restrict f,
+                                                       const double* __restrict m, double* __restrict m_prev,
+                                                       double* __restrict v_pre, double dt, double hdt, double spin_c,
+                                                       const Box& box) {
+  const double L = box.L, Ldot = box.Ldot;
+  for (std::size_t e = 0; e < ne; ++e) {
+    const double fe = f[e];
+    double ve = v[e];
+    if constexpr (kCorrectFirst) {
+      ve += hdt * fe;
+      w[e] += spin_c * (m_prev[e] + m[e]);
+    }
+    double vh = ve + hdt * fe;
+    double xe = x[e] + dt * vh;
+    if constexpr (kPeriodic) {
+      v_pre[e] = vh;
+      const double s = std::floor(xe / L);
+      xe = s != 0.0 ? xe - s * L : xe;
+      vh = s != 0.0 ? vh - s * Ldot : vh;
+    }
+    x[e] = xe;
+    v[e] = vh;
+    f[e] = 0;
+    m_prev[e] = 0;
+  }
+}
+}  // namespace
+
 // Velocity-Verlet predictor (PHYSICS.md 3.1 step 1), the periodic wrap, the largest displacement
 // since the last neighbour-list build, and the border flags, in one pass over the particles.
 // kCorrectFirst: the previous step's corrector (see correct()) runs on each particle just before,
-// in the same pass: the pass is bound by memory bandwidth on two threads, and fused it reads and
-// writes each particle's state once instead of twice. Per particle the operations and their order
-// are those of correct() then predict(), so the results are the same bits.
+// in the same pass, which reads and writes each particle's state once instead of twice. Per
+// coordinate the operations and their order are those of correct() then predict(), so the results
+// are the same bits.
 template <bool kCorrectFirst>
 void System::predict(int nparts) {
   ScopedTimer t(timers_.integration);
   if constexpr (kCorrectFirst) std::swap(particles_.torque, torque_new_);  // see correct()
-  const Vec3* m_old = torque_new_.data();  // kCorrectFirst: the previous step's M^n after the swap
   const std::size_t n = particles_.size();
   const double dt = dt_;
   const double hdt = 0.5 * dt, spin_c = hdt * (1.0 / params_.I1);  // as correct()
@@ -189,33 +229,23 @@ void System::predict(int nparts) {
   on_parts(nparts, [&](int k) {
     const std::size_t lo = particle_bounds_[static_cast<std::size_t>(k)], hi = particle_bounds_[static_cast<std::size_t>(k) + 1];
     double max2 = 0, speed2 = 0;
-    // Each particle's state in locals, read once and written once: through the arrays' pointers,
-    // which may alias for all the compiler knows, every store forced the later loads again.
-    for (std::size_t i = lo; i < hi; ++i) {
-      const Vec3 fi = f[i];
-      Vec3 vi = v[i];
-      if constexpr (kCorrectFirst) {
-        Vec3 wi = w[i];
-        correct_particle(vi, wi, fi, m_old[i], m[i], hdt, spin_c);
-        w[i] = wi;
-      }
-      Vec3 vh = vi + hdt * fi;
-      Vec3 xi = x[i] + dt * vh;
-      speed2 = std::max(speed2, norm2(vh));  // before the wrap: the particle's own motion
-      if (box.periodic) {
-        for (int a = 0; a < 3; ++a) {
-          const double s = std::floor(xi[a] / box.L);
-          if (s != 0.0) {
-            xi[a] -= s * box.L;
-            vh[a] -= s * box.Ldot;
-          }
-        }
-      }
-      x[i] = xi;
-      v[i] = vh;  // v^{n+1/2} until the correction
-      f[i] = Vec3{};
-      m_new[i] = Vec3{};
-      if (track) max2 = std::max(max2, norm2(box.minimum_image(xi, xref[i])));
+    // Chunks of particles: the update as one flat loop over their coordinates (vectorised), then
+    // the per-particle maxima from what it has just written (still in the core's first cache).
+    for (std::size_t c0 = lo; c0 < hi; c0 += kPredictChunk) {
+      const std::size_t c1 = std::min(hi, c0 + kPredictChunk), ne = 3 * (c1 - c0);
+      alignas(64) double v_pre[3 * kPredictChunk];  // v^{n+1/2} before the wrap (periodic only)
+      double* const xs = &x[c0].x;
+      double* const vs = &v[c0].x;
+      if (box.periodic)
+        advance_coordinates<kCorrectFirst, true>(ne, xs, vs, &w[c0].x, &f[c0].x, &m[c0].x, &m_new[c0].x, v_pre, dt, hdt, spin_c, box);
+      else
+        advance_coordinates<kCorrectFirst, false>(ne, xs, vs, &w[c0].x, &f[c0].x, &m[c0].x, &m_new[c0].x, v_pre, dt, hdt, spin_c, box);
+      // before the wrap: the particle's own motion
+      const double* const vh = box.periodic ? v_pre : vs;
+      for (std::size_t q = 0; q < ne; q += 3)
+        speed2 = std::max(speed2, vh[q] * vh[q] + vh[q + 1] * vh[q + 1] + vh[q + 2] * vh[q + 2]);
+      if (track)
+        for (std::size_t i = c0; i < c1; ++i) max2 = std::max(max2, norm2(box.minimum_image(x[i], xref[i])));
     }
     ThreadScratch& scratch = scratch_[static_cast<std::size_t>(k)];
     scratch.max_disp2 = max2;
