@@ -43,6 +43,30 @@ print(f"| 1 | {st.median(o):.3e} | 1.00 |")
 print(f"| 2 | {st.median(t):.3e} | {st.median(b / a for a, b in zip(o, t)):.2f} |")
 PY
 
+# What two threads can reach on this machine: the vCPUs need not run at the same speed (a shared
+# host; here vCPU 0 also takes the VM's interrupts). Each runs the one-thread bench pinned, alone
+# and both at once; two threads are then compared with the sum of the two concurrent rates.
+if command -v taskset >/dev/null && [[ $(nproc) -ge 2 ]]; then
+  echo; echo "## The two vCPUs: one-thread bench pinned to each, alone and both at once"
+  rate() { python3 -c "import json,sys; print(json.load(sys.stdin)['particle_steps_per_s'])"; }
+  a0=$(taskset -c 0 "$bin" bench --threads 1 --steps 2000 --json | rate)
+  a1=$(taskset -c 1 "$bin" bench --threads 1 --steps 2000 --json | rate)
+  tmp=$(mktemp)
+  taskset -c 0 "$bin" bench --threads 1 --steps 2000 --json | rate >"$tmp" &
+  c1=$(taskset -c 1 "$bin" bench --threads 1 --steps 2000 --json | rate)
+  wait
+  c0=$(cat "$tmp"); rm -f "$tmp"
+  t2=$("$bin" bench --threads 2 --steps 2000 --json | rate)
+  python3 - "$a0" "$a1" "$c0" "$c1" "$t2" <<'PY'
+import sys
+a0, a1, c0, c1, t2 = map(float, sys.argv[1:])
+print("| vCPU | alone | both at once |\n|---|---|---|")
+print(f"| 0 | {a0:.3e} | {c0:.3e} |\n| 1 | {a1:.3e} | {c1:.3e} |")
+print(f"two threads right after: {t2:.3e} = {t2 / (c0 + c1):.2f} of the concurrent sum {c0 + c1:.3e}, "
+      f"{t2 / max(a0, a1):.2f}x the faster vCPU alone")
+PY
+fi
+
 echo; echo "## Sizes (2 threads)"
 "$bin" bench --sizes --threads 2
 
