@@ -119,6 +119,41 @@ TEST(Collide, SlowCollisionSticksAndBooksClose) {
   }
 }
 
+// --stop-when-separated: a grazing collision (impact parameter 15 r1 for two R = 8 r1 spheres)
+// at 10 m/s bounces; the run ends once the bodies have been apart for 1e3 t_c and recede, well
+// before t_end, with the outcome of the full run.
+TEST(Collide, GrazingBounceEndsEarlyOnlyWhenAsked) {
+  const std::string path = make_sphere_file("s8.agg", 8, 0.5, 3);
+  std::atomic<bool> stop{false};
+  CollisionConfig cfg;
+  cfg.v_imp_m_s = 10;
+  cfg.seed = 1;
+  cfg.impact_parameter_r1 = 15;
+  cfg.progress = false;
+  const fs::path full = fresh_dir("graze-full");
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), full.string(), stop), RunStatus::Finished);
+  cfg.stop_when_separated = true;
+  const fs::path early = fresh_dir("graze-early");
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), early.string(), stop), RunStatus::Finished);
+  const auto a = read_json(full / "summary.json"), b = read_json(early / "summary.json");
+  ASSERT_EQ(a["outcome"], "bounce") << "the scenario must bounce, or this tests nothing";
+  EXPECT_FALSE(a["ended_early"].get<bool>());
+  EXPECT_TRUE(b["ended_early"].get<bool>());
+  EXPECT_TRUE(b["config"]["stop_when_separated"].get<bool>());
+  EXPECT_LT(b["steps"].get<int64_t>(), a["steps"].get<int64_t>() / 2);
+  EXPECT_EQ(b["outcome"], a["outcome"]);
+  EXPECT_EQ(b["n_largest"], a["n_largest"]);
+  EXPECT_EQ(b["n_second"], a["n_second"]);
+  EXPECT_LT(b["energy_error_rel"].get<double>(), 1e-3);
+  // The last energetics row is at the step it stopped at (sampled there even off the sampling grid).
+  std::ifstream csv(early / "timeseries.csv");
+  std::string line, last;
+  while (std::getline(csv, line)) last = line;
+  ASSERT_FALSE(last.empty());
+  const double t_stop = b["steps"].get<double>() * b["config"]["dt_tc"].get<double>() * b["constants"]["t_c_s"].get<double>();
+  EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), t_stop, 1e-9 * t_stop);
+}
+
 TEST(Collide, SameSeedSameSummaryAndResumeIsExact) {
   const std::string path = make_sphere_file("s8b.agg", 8, 0.5, 4);
   std::atomic<bool> stop{false};
