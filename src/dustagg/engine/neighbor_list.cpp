@@ -135,9 +135,12 @@ void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
               continue;
             }
             const std::size_t cc = (static_cast<std::size_t>(c) * g.n[1] + b) * g.n[0] + a;
-            for (uint32_t m = cell_start_[cc], e = cell_start_[cc + 1]; m < e; ++m) {
+            // A cell's members are in ascending index order (the counting sort keeps it): from
+            // its last member down to the first one not above i. The particles are in spatial
+            // order, so many stencil cells hold only lower indices and cost one comparison.
+            for (uint32_t m = cell_start_[cc + 1], s = cell_start_[cc]; m-- > s;) {
               const int32_t j = members_[m];
-              if (static_cast<std::size_t>(j) <= i) continue;
+              if (static_cast<std::size_t>(j) <= i) break;
               const Vec3 r = box.periodic ? box.minimum_image(xi, sorted_x_[m]) : xi - sorted_x_[m];
               if (norm2(r) < rc2) out.push_back(j);
             }
