@@ -1,6 +1,10 @@
 file(GLOB DUSTAGG_CORE_SOURCES CONFIGURE_DEPENDS
      physics/*.cpp engine/*.cpp build/*.cpp collide/*.cpp study/*.cpp io/*.cpp)
 add_library(dustagg_core STATIC ${DUSTAGG_CORE_SOURCES})
+# The vector units the build was made for, recorded in every output's "code" block (speed
+# depends on them; results do not).
+set_source_files_properties(io/manifest.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "DUSTAGG_BUILD_MARCH=\"${_dustagg_march}\";DUSTAGG_BUILD_VECTOR_OPTIONS=\"${_dustagg_vector_options}\"")
 add_dependencies(dustagg_core dustagg_version)
 target_include_directories(dustagg_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(dustagg_core PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt PkgConfig::TOMLPP

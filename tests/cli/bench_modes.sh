@@ -18,6 +18,8 @@ d = json.load(open(sys.argv[1]))
 for k in ("particle_steps_per_s", "steps_per_s", "monomers", "peak_rss_run_bytes", "contacts_final"):
     assert k in d, k
 assert d["monomers"] > 300 and d["particle_steps_per_s"] > 0
+b = d["code"]["build"]  # the vector units the figures were measured with
+assert isinstance(b["march"], str) and isinstance(b["vector_options"], str) and b["compiler"], b
 PY
 else
   note "bench --json failed: $(head -c 300 "$w/err")"

@@ -13,7 +13,10 @@ std::string& stored_command_line() {
 
 void set_command_line(int argc, char** argv) {
   std::string s;
-  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  for (int i = 0; i < argc; ++i) {
+    if (i) s += ' ';
+    s += argv[i];
+  }
   stored_command_line() = s;
 }
 std::string command_line() { return stored_command_line(); }
@@ -54,8 +57,18 @@ nlohmann::json constants_json(const MaterialConstants& c) {
           {"E_roll_over_r1_cubed_Pa", c.E_roll_J / (c.r1 * c.r1 * c.r1 * c.delta_c_m * c.delta_c_m * c.delta_c_m)}};
 }
 
+#ifndef DUSTAGG_BUILD_MARCH
+#define DUSTAGG_BUILD_MARCH ""
+#endif
+#ifndef DUSTAGG_BUILD_VECTOR_OPTIONS
+#define DUSTAGG_BUILD_VECTOR_OPTIONS ""
+#endif
+
 nlohmann::json code_json() {
-  return {{"name", "dustagg"}, {"version", kVersion}, {"git", kGitRevision}};
+  return {{"name", "dustagg"},
+          {"version", kVersion},
+          {"git", kGitRevision},
+          {"build", {{"march", DUSTAGG_BUILD_MARCH}, {"vector_options", DUSTAGG_BUILD_VECTOR_OPTIONS}, {"compiler", __VERSION__}}}};
 }
 
 nlohmann::json references_json() {
