@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 
 #include "dustagg/engine/contact_order.hpp"
@@ -59,11 +58,12 @@ void on_parts(int nparts, F&& body) {
   }
 }
 
-// The corrector for one particle: v^{n+1} = v^{n+1/2} + dt/2 F^{n+1},
+// The corrector for one coordinate: v^{n+1} = v^{n+1/2} + dt/2 F^{n+1},
 // w^{n+1} = w^n + dt/(2 I1) (M^n + M^{n+1}). One function for correct() and the fused pass of
-// predict<true>, so that both do the same operations in the same order.
-[[gnu::always_inline]] inline void correct_particle(Vec3& v, Vec3& w, const Vec3& f, const Vec3& m_old, const Vec3& m_new,
-                                                    double half_dt, double spin_c) {
+// predict<true>, so that both do the same operations in the same order (Vec3's operators act
+// per component, so per coordinate is the same as per particle).
+[[gnu::always_inline]] inline void correct_coordinate(double& v, double& w, double f, double m_old, double m_new,
+                                                      double half_dt, double spin_c) {
   v += half_dt * f;
   w += spin_c * (m_old + m_new);
 }
@@ -161,7 +161,7 @@ void System::mark_border(std::size_t lo, std::size_t hi, int nparts, ThreadScrat
 }
 
 // The predictor's update of ne coordinates (x, y and z alike, particle after particle): for each,
-// kCorrectFirst: the corrector v += dt/2 F, w += dt/(2 I1) (M^n + M^{n+1}) (correct_particle);
+// kCorrectFirst: the corrector v += dt/2 F, w += dt/(2 I1) (M^n + M^{n+1}) (correct_coordinate);
 // then v^{n+1/2} = v + dt/2 F, x += dt v^{n+1/2}, the periodic wrap (kPeriodic: v^{n+1/2} before
 // the wrap kept in v_pre), and F and the new torque sums cleared. m_prev holds M^n (kCorrectFirst)
 // and becomes the cleared sums. The same operations, in the same order, as on each particle's
@@ -181,10 +181,7 @@ template <bool kCorrectFirst, bool kPeriodic>
   for (std::size_t e = 0; e < ne; ++e) {
     const double fe = f[e];
     double ve = v[e];
-    if constexpr (kCorrectFirst) {
-      ve += hdt * fe;
-      w[e] += spin_c * (m_prev[e] + m[e]);
-    }
+    if constexpr (kCorrectFirst) correct_coordinate(ve, w[e], fe, m_prev[e], m[e], hdt, spin_c);
     double vh = ve + hdt * fe;
     double xe = x[e] + dt * vh;
     if constexpr (kPeriodic) {
@@ -839,7 +836,7 @@ void System::sort_contacts() {
 }
 
 // Velocity-Verlet corrector (PHYSICS.md 3.1 step 4) with the forces summed during the contact
-// phase (correct_particle). M^{n+1} becomes the torque by swapping the two torque arrays rather
+// phase (correct_coordinate). M^{n+1} becomes the torque by swapping the two torque arrays rather
 // than by a copy (one stream less); M^n, in torque_new_ afterwards, is read once more and then
 // cleared by the next predict().
 void System::correct(bool correct_velocities, int nparts) {
@@ -847,14 +844,15 @@ void System::correct(bool correct_velocities, int nparts) {
   std::swap(particles_.torque, torque_new_);
   if (!correct_velocities) return;
   const double half_dt = 0.5 * dt_, spin_c = half_dt * (1.0 / params_.I1);
-  Vec3* v = particles_.v.data();
-  Vec3* w = particles_.omega.data();
-  const Vec3* f = particles_.force.data();
-  const Vec3* m_old = torque_new_.data();
-  const Vec3* m_new = particles_.torque.data();
+  // As flat coordinates (an empty system has null data(): no member access through it).
+  double* v = reinterpret_cast<double*>(particles_.v.data());
+  double* w = reinterpret_cast<double*>(particles_.omega.data());
+  const double* f = reinterpret_cast<const double*>(particles_.force.data());
+  const double* m_old = reinterpret_cast<const double*>(torque_new_.data());
+  const double* m_new = reinterpret_cast<const double*>(particles_.torque.data());
   on_parts(nparts, [&](int k) {
-    const std::size_t lo = particle_bounds_[static_cast<std::size_t>(k)], hi = particle_bounds_[static_cast<std::size_t>(k) + 1];
-    for (std::size_t i = lo; i < hi; ++i) correct_particle(v[i], w[i], f[i], m_old[i], m_new[i], half_dt, spin_c);
+    const std::size_t lo = 3 * particle_bounds_[static_cast<std::size_t>(k)], hi = 3 * particle_bounds_[static_cast<std::size_t>(k) + 1];
+    for (std::size_t e = lo; e < hi; ++e) correct_coordinate(v[e], w[e], f[e], m_old[e], m_new[e], half_dt, spin_c);
   });
 }
 
