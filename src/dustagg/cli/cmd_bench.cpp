@@ -2,7 +2,11 @@
 // breakdown, and the scaling table over sizes (--sizes, each size in its own process so that its
 // peak memory is its own).
 #include <fmt/core.h>
+#include <fcntl.h>
 #include <malloc.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <omp.h>
 
 #include <algorithm>
@@ -13,14 +17,19 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
 #include "dustagg/collide/bench_scenario.hpp"
+#include "dustagg/engine/thread_budget.hpp"
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/manifest.hpp"
+
+extern char** environ;
 
 namespace dustagg::cli {
 
@@ -99,9 +108,65 @@ struct BenchArgs {
   std::string size_list = "1000,10000,100000,1000000";
   std::string positions;
   bool steps_given = false;
+  std::string contention = "none";  // none | copy | busy
+  int contender_threads = 0;        // 0: the usable CPUs
+  int busy_loop = 0;                // internal: be the busy-loop contender with this many threads
 };
 
+// A contender on the same CPUs for the bench's shared-node mode, started before the bench's own
+// set-up and killed after its timing: a second copy of the bench (`copy`, a two-thread dustagg
+// run when the node has two CPUs) or one busy loop per CPU (`busy`). Its own process, so that its
+// threads are not ours.
+class Contender {
+ public:
+  Contender(const std::string& kind, int threads) {
+    if (kind == "none") return;
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    const std::string count = std::to_string(threads);
+    std::vector<std::string> args =
+        kind == "copy" ? std::vector<std::string>{self, "bench", "--json", "--threads", count, "--steps", "100000000"}
+                       : std::vector<std::string>{self, "bench", "--busy-loop", count};
+    what_ = kind == "copy" ? fmt::format("a second dustagg bench on {} thread(s)", threads)
+                           : fmt::format("{} busy loop(s)", threads);
+    std::vector<char*> argv;
+    for (auto& x : args) argv.push_back(x.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
+    if (posix_spawn(&pid_, self.c_str(), &fa, nullptr, argv.data(), environ) != 0) pid_ = -1;
+    posix_spawn_file_actions_destroy(&fa);
+    if (pid_ < 0) throw std::runtime_error("cannot start the contender " + self);
+  }
+  ~Contender() {
+    if (pid_ <= 0) return;
+    kill(pid_, SIGKILL);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+  }
+  Contender(const Contender&) = delete;
+  Contender& operator=(const Contender&) = delete;
+  const std::string& what() const { return what_; }
+
+ private:
+  pid_t pid_ = -1;
+  std::string what_ = "none";
+};
+
+[[noreturn]] void busy_loop(int threads) {
+  std::vector<std::thread> team;
+  for (int k = 0; k < threads; ++k)
+    team.emplace_back([] {
+      volatile uint64_t x = 0;
+      for (;;) x = x + 1;
+    });
+  for (auto& t : team) t.join();
+  std::abort();
+}
+
 nlohmann::json run_bench(const BenchArgs& a) {
+  const Contender contender(a.contention, a.contender_threads > 0 ? a.contender_threads : usable_cpus());
   const double rss_start = proc_status_bytes("VmRSS");
   const double load_before = load_average();
   const MaterialConstants c = derive_constants(Material::ice());
@@ -126,6 +191,7 @@ nlohmann::json run_bench(const BenchArgs& a) {
   const StepTimers before = sys.timers();
   const System::Counters k0 = sys.counters();
   const long builds0 = sys.neighbors().builds();
+  const double serial0 = sys.timers().serial + sys.neighbors().serial_seconds();
   const double cpu0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
   sys.run(a.steps);
@@ -139,6 +205,7 @@ nlohmann::json run_bench(const BenchArgs& a) {
   const StepTimers& tm = sys.timers();
   const System::Counters& k1 = sys.counters();
   const double ps = static_cast<double>(n) * static_cast<double>(a.steps) / wall;
+  const double serial = tm.serial + sys.neighbors().serial_seconds() - serial0;
   const double steps_timed = tm.neighbor + tm.contacts + tm.integration - before.neighbor - before.contacts - before.integration;
   return {{"code", code_json()},
           {"monomers", n},
@@ -146,6 +213,9 @@ nlohmann::json run_bench(const BenchArgs& a) {
           {"spatial_sort", sc.spatial_sort},
           {"steps", a.steps},
           {"threads", omp_get_max_threads()},
+          {"threads_from", current_thread_budget().reason},
+          {"wait_policy", wait_policy_description()},
+          {"contention", contender.what()},
           {"wall_s", wall},
           {"cpu_s", cpu},
           {"setup_s", setup},
@@ -173,13 +243,17 @@ nlohmann::json run_bench(const BenchArgs& a) {
             {"integration", tm.integration},
             {"analysis", tm.analysis},
             {"output", tm.output},
-            {"other", std::max(0.0, wall - steps_timed)}}}};
+            {"other", std::max(0.0, wall - steps_timed)},
+            {"serial", serial}}},
+          {"serial_fraction", serial / wall}};
 }
 
 void print_bench(const nlohmann::json& r) {
   const double wall = r["wall_s"], n = r["monomers"];
   fmt::print("dustagg bench: {} monomers, {} steps, {} thread(s){}\n", r["monomers"].get<long>(), r["steps"].get<long>(),
              r["threads"].get<int>(), r["spatial_sort"].get<bool>() ? "" : " (not sorted)");
+  fmt::print("  threads from {}; barrier wait {}; contention: {}\n", r["threads_from"].get<std::string>(),
+             r["wait_policy"].get<std::string>(), r["contention"].get<std::string>());
   fmt::print("  particle-steps/s  {:.4e}\n  steps/s           {:.1f}\n  wall              {:.3f} s (cpu {:.3f} s)\n",
              r["particle_steps_per_s"].get<double>(), r["steps_per_s"].get<double>(), wall, r["cpu_s"].get<double>());
   const auto& t = r["timing_s"];
@@ -189,6 +263,9 @@ void print_bench(const nlohmann::json& r) {
              t["neighbor"].get<double>(), pct("neighbor"), t["contacts"].get<double>(), pct("contacts"),
              t["integration"].get<double>(), pct("integration"), t["analysis"].get<double>(), t["output"].get<double>(),
              t["other"].get<double>());
+  fmt::print("  serial part of the step {:.3f} s ({:.2f}%: events, merges, balance, neighbour binning; Amdahl limit {:.0f}x)\n",
+             t["serial"].get<double>(), 100.0 * r["serial_fraction"].get<double>(),
+             r["serial_fraction"].get<double>() > 0 ? 1.0 / r["serial_fraction"].get<double>() : 0.0);
   fmt::print("  contacts {} -> {} ({} made, {} broken), neighbour builds {} (near list {}), energy error |dE|/K_ini {:.2e}\n",
              r["contacts_initial"].get<long>(), r["contacts_final"].get<long>(), r["contacts_made"].get<long>(),
              r["contacts_broken"].get<long>(), r["neighbor_builds"].get<long>(), r["near_builds"].get<long>(),
@@ -252,7 +329,15 @@ void run_sizes(const BenchArgs& a) {
 void add_bench_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "fixed collision of two ~10^4-monomer compact aggregates: particle-steps per second");
   auto a = std::make_shared<BenchArgs>();
-  cmd->add_option("--threads", a->threads, "OpenMP threads (default: OMP_NUM_THREADS or all cores)");
+  cmd->add_option("--threads", a->threads,
+                  "OpenMP threads (default: OMP_NUM_THREADS, SLURM_CPUS_PER_TASK, else the CPUs of the affinity mask)");
+  cmd->add_option("--contention", a->contention,
+                  "run beside a contender on the same CPUs: copy (a second bench) or busy (a busy loop per CPU)")
+      ->check(CLI::IsMember({"none", "copy", "busy"}))
+      ->capture_default_str();
+  cmd->add_option("--contender-threads", a->contender_threads, "threads of the contender (default: the usable CPUs)");
+  cmd->add_option("--busy-loop", a->busy_loop, "(internal) be a busy-loop contender with this many threads")
+      ->group("");
   auto* steps = cmd->add_option("--steps", a->steps, "time steps to time (--sizes: default about 2e7 particle-steps per size)")
                     ->capture_default_str();
   cmd->add_option("--monomers", a->monomers, "monomers per aggregate (the collision has twice as many)")->capture_default_str();
@@ -267,6 +352,8 @@ void add_bench_command(CLI::App& app) {
     if (a->steps <= 0) throw InputError("--steps", "must be positive");
     if (a->monomers < 10) throw InputError("--monomers", "must be at least 10");
     a->steps_given = steps->count() > 0;
+    if (a->busy_loop > 0) busy_loop(a->busy_loop);
+    if (a->contender_threads < 0) throw InputError("--contender-threads", "must be positive");
     set_threads(a->threads);
     if (!a->positions.empty()) {
       const MaterialConstants c = derive_constants(Material::ice());

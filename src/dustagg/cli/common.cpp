@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "dustagg/engine/thread_budget.hpp"
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/material_file.hpp"
 
@@ -30,15 +31,15 @@ void require_positive(double x, const std::string& option) {
   if (!(x > 0)) throw InputError(option, "must be positive");
 }
 
-void set_threads(int threads) {
-  if (threads > 0) omp_set_num_threads(threads);
-}
+void set_threads(int threads) { apply_thread_budget(threads); }
 
 std::string timing_breakdown(const StepTimers& t) {
   const double total = t.total();
   auto part = [&](double v) { return fmt::format("{:.3g} s ({:.0f}%)", v, total > 0 ? 100 * v / total : 0.0); };
-  return fmt::format("time: neighbour {}, contacts {}, integration {}, analysis {}, output {}", part(t.neighbor),
-                     part(t.contacts), part(t.integration), part(t.analysis), part(t.output));
+  const ThreadBudget& b = current_thread_budget();
+  return fmt::format("time: neighbour {}, contacts {}, integration {}, analysis {}, output {}; {} thread(s) ({}), wait {}",
+                     part(t.neighbor), part(t.contacts), part(t.integration), part(t.analysis), part(t.output), b.threads,
+                     b.reason, wait_policy_description());
 }
 
 }  // namespace dustagg::cli

@@ -5,10 +5,12 @@
 #include <exception>
 
 #include "dustagg/cli/commands.hpp"
+#include "dustagg/engine/thread_budget.hpp"
 #include "dustagg/io/manifest.hpp"
 #include "dustagg/version.hpp"
 
 int main(int argc, char** argv) {
+  dustagg::ensure_wait_policy(argv);  // may re-execute the program once (engine/thread_budget.hpp)
   dustagg::set_command_line(argc, argv);
   CLI::App app{"dustagg: simulator of collisions between dust aggregates"};
   app.set_version_flag("--version", std::string(dustagg::kVersion) + " (" + dustagg::kGitRevision + ")");

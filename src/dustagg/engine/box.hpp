@@ -29,6 +29,13 @@ struct Box {
   }
   Vec3 minimum_image(const Vec3& a, const Vec3& b) const { ImageShift s; return minimum_image(a, b, s); }
   Vec3 shift_vector(const ImageShift& s) const { return {s[0] * L, s[1] * L, s[2] * L}; }
+  // v_a - v_b of a pair whose b is seen through the image shift s (the image b + L s moves with
+  // v_b + Ldot s).
+  Vec3 relative_velocity(const Vec3& va, const Vec3& vb, const ImageShift& s) const {
+    Vec3 r = va - vb;
+    if (periodic) r -= Ldot * Vec3(s[0], s[1], s[2]);
+    return r;
+  }
 };
 
 }  // namespace dustagg

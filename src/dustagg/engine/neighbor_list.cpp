@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -89,6 +90,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
   }
 
   const std::size_t ncells = static_cast<std::size_t>(g.n[0]) * g.n[1] * g.n[2];
+  const auto serial_start = std::chrono::steady_clock::now();
   // Counting sort of the particles by cell; positions copied in cell order for the inner loop.
   cell_.resize(n);
   cell_start_.assign(ncells + 1, 0);
@@ -109,6 +111,8 @@ void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
       sorted_x_[m] = x[i];
     }
   }
+
+  serial_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - serial_start).count();
 
   // One pass: each part appends the rows of its particles (ascending i) to its own buffer; the
   // buffers are then concatenated in part order.
@@ -155,18 +159,28 @@ void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
 #pragma omp parallel for schedule(static, 1) num_threads(nparts)
     for (int k = 0; k < nparts; ++k) build_rows(k);
   }
-  std::size_t total = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    total += start_[i + 1];
-    if (total > 0xFFFFFFFFull) throw std::length_error("neighbour list with more than 2^32 pairs");
-    start_[i + 1] = static_cast<uint32_t>(total);
-  }
-  index_.resize(total);
-  std::size_t at = 0;
-  for (int k = 0; k < nparts; ++k) {
+  // Rows into one index: each part's offset from the parts' sizes, then each part's row starts and
+  // its copy on the team (the rows of part k follow those of part k - 1, as in a serial pass).
+  part_base_.assign(static_cast<std::size_t>(nparts) + 1, 0);
+  for (int k = 0; k < nparts; ++k)
+    part_base_[static_cast<std::size_t>(k) + 1] = part_base_[static_cast<std::size_t>(k)] + parts_[static_cast<std::size_t>(k)].size();
+  if (part_base_.back() > 0xFFFFFFFFull) throw std::length_error("neighbour list with more than 2^32 pairs");
+  index_.resize(part_base_.back());
+  auto place_rows = [&](int k) {
+    const std::size_t lo = n * static_cast<std::size_t>(k) / nparts, hi = n * static_cast<std::size_t>(k + 1) / nparts;
+    std::size_t at = part_base_[static_cast<std::size_t>(k)];
+    for (std::size_t i = lo; i < hi; ++i) {
+      at += start_[i + 1];
+      start_[i + 1] = static_cast<uint32_t>(at);
+    }
     const std::vector<int32_t>& part = parts_[static_cast<std::size_t>(k)];
-    std::copy(part.begin(), part.end(), index_.begin() + static_cast<std::ptrdiff_t>(at));
-    at += part.size();
+    std::copy(part.begin(), part.end(), index_.begin() + static_cast<std::ptrdiff_t>(part_base_[static_cast<std::size_t>(k)]));
+  };
+  if (nparts <= 1) {
+    place_rows(0);
+  } else {
+#pragma omp parallel for schedule(static, 1) num_threads(nparts)
+    for (int k = 0; k < nparts; ++k) place_rows(k);
   }
 }
 

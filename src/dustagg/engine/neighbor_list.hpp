@@ -38,6 +38,9 @@ class NeighborList {
   int32_t neighbor(std::size_t k) const { return index_[k]; }
   std::size_t pair_count() const { return index_.size(); }
   long builds() const { return builds_; }
+  // Seconds of the builds spent on one thread (binning and the counting sort), for the step's
+  // serial fraction (StepTimers::serial).
+  double serial_seconds() const { return serial_seconds_; }
 
  private:
   void build_brute_force(const std::vector<Vec3>& x, const Box& box);
@@ -45,6 +48,8 @@ class NeighborList {
   std::size_t parallel_min_ = kParallelMin;
   bool valid_ = false;
   long builds_ = 0;
+  double serial_seconds_ = 0;
+  std::vector<std::size_t> part_base_;
   std::vector<Vec3> x_ref_;
   double L_ref_ = 0;
   std::vector<uint32_t> start_;

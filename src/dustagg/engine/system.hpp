@@ -9,6 +9,7 @@
 #include "dustagg/engine/contact_table.hpp"
 #include "dustagg/engine/neighbor_list.hpp"
 #include "dustagg/engine/particles.hpp"
+#include "dustagg/engine/stepper.hpp"
 #include "dustagg/engine/timers.hpp"
 #include "dustagg/physics/contact_law.hpp"
 
@@ -24,7 +25,9 @@ struct EnergyBooks {
   double total() const { return kinetic() + elastic.total() + dissipated.total(); }
 };
 
-class System {
+// The CPU engine (backend "cpu"): the step of PHYSICS.md 3.1 on a team of OpenMP threads,
+// vectorised over blocks of contacts; bit for bit the reference stepper's results for any team.
+class System final : public Stepper {
  public:
   System() = default;
   System(const ContactParams& params, double dt, const Box& box = {});
@@ -32,16 +35,16 @@ class System {
   // Mutable access may move particles behind the near list's travel bound: it is rebuilt at the
   // next step (cheap next to a run; the const accessor does not).
   Particles& particles() { near_valid_ = false; return particles_; }
-  const Particles& particles() const { return particles_; }
+  const Particles& particles() const override { return particles_; }
   ContactTable& contacts() { return contacts_; }
-  const ContactTable& contacts() const { return contacts_; }
-  const ContactParams& params() const { return params_; }
+  const ContactTable& contacts() const override { return contacts_; }
+  const ContactParams& params() const override { return params_; }
   ContactParams& params() { return params_; }
-  const Box& box() const { return box_; }
-  double dt() const { return dt_; }
+  const Box& box() const override { return box_; }
+  double dt() const override { return dt_; }
   void set_dt(double dt) { dt_ = dt; }
-  double time() const { return time_; }
-  int64_t step_count() const { return step_; }
+  double time() const override { return time_; }
+  int64_t step_count() const override { return step_; }
   const StepTimers& timers() const { return timers_; }
   StepTimers& timers() { return timers_; }
   const NeighborList& neighbors() const { return neighbors_; }
@@ -64,15 +67,16 @@ class System {
   void step();
   // nsteps steps, the same as step() nsteps times (bit for bit) but with each step's corrector
   // fused into the next step's predictor: prefer it wherever nothing has to happen between steps.
-  void run(int64_t nsteps);
+  void run(int64_t nsteps) override;
+  std::string_view backend() const override { return "cpu"; }
 
   EnergyBooks energy() const;
   // Books of contacts already broken (their energies live on here) and of creation.
-  const ChannelEnergy& broken_books() const { return broken_dissipated_; }
-  double created_energy() const { return created_; }
+  const ChannelEnergy& broken_books() const override { return broken_dissipated_; }
+  double created_energy() const override { return created_; }
   // Per-monomer share (half each) of the books of broken contacts and of contact creation; with
   // the live contacts' books this gives each monomer's cumulative dissipation (PHYSICS.md 2.9).
-  const std::vector<ChannelEnergy>& particle_books() const { return particle_books_; }
+  const std::vector<ChannelEnergy>& particle_books() const override { return particle_books_; }
   std::vector<ChannelEnergy>& particle_books() { return particle_books_; }
   std::vector<ChannelEnergy> particle_dissipation() const;
   Vec3 total_momentum() const;
@@ -82,6 +86,11 @@ class System {
   // The force and torques of contact c at the current state (step() does not keep them per
   // contact: they go straight into the particles' sums, and storing them would cost 72 B a contact).
   ContactLoad current_load(std::size_t c) const;
+
+  // For the tests of the contact law: while on, every step records the load of each contact, as
+  // ReferenceStepper::last_loads() does (the pass does not keep them otherwise).
+  void record_loads(bool on) { record_loads_ = on; recorded_loads_.clear(); }
+  const std::vector<ContactLoad>& recorded_loads() const { return recorded_loads_; }
 
   // For checkpoints: restores the books and the clock exactly.
   void restore_clock(double time, int64_t step) { time_ = time; step_ = step; }
@@ -152,7 +161,7 @@ class System {
   void mark_border(std::size_t lo, std::size_t hi, int nt, ThreadScratch& scratch);
   void update_neighbors(int nth);
   void contact_phase(double dt_twist, int nth);
-  template <bool kPeriodic, bool kDamping>
+  template <class Law, bool kPeriodic, bool kDamping>
   void evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, ThreadScratch& scratch);
   void scan_range(std::size_t lo, std::size_t hi, ThreadScratch& scratch) const;
   void sum_border_loads(int nth);
@@ -185,6 +194,8 @@ class System {
   ChannelEnergy broken_dissipated_;
   double created_ = 0;
   std::vector<ChannelEnergy> particle_books_;
+  bool record_loads_ = false;
+  std::vector<ContactLoad> recorded_loads_;
 
   // Per-step state. During a step particles_.v holds the half-step velocity v^{n+1/2} and
   // particles_.force accumulates F^{n+1}; torque_new_ accumulates M^{n+1} (M^n, in
@@ -196,6 +207,8 @@ class System {
   int border_parts_ = 0;  // team size for which border_ and the scratch border lists hold; 0: stale
   static constexpr uint32_t kNoSlot = 0xFFFFFFFFu;
   std::vector<uint32_t> border_slot_;  // per contact: its index in the merged border loads, or kNoSlot
+  std::vector<BorderLoad> border_all_;       // the parts' border loads, merged in part order
+  std::vector<std::size_t> border_offsets_;  // where each part's begin in border_all_
   std::vector<std::size_t> contact_bounds_;  // this step's partition of the contacts among threads
   std::vector<std::size_t> particle_bounds_;  // the particles' partition, following the contacts'
   std::vector<double> split_;  // the parts' bounds as fractions of the table; empty: equal shares

@@ -6,6 +6,10 @@ namespace dustagg {
 
 struct StepTimers {
   double neighbor = 0, contacts = 0, integration = 0, analysis = 0, output = 0;
+  // Of neighbor + contacts + integration: the time the step spent on one thread while a team
+  // would wait (event handling, balance, merges, the neighbour list's binning): the Amdahl
+  // fraction of the step, reported by the bench (not part of total()).
+  double serial = 0;
   double total() const { return neighbor + contacts + integration + analysis + output; }
 };
 

@@ -1,5 +1,6 @@
 #include "dustagg/io/manifest.hpp"
 
+#include "dustagg/engine/thread_budget.hpp"
 #include "dustagg/version.hpp"
 
 namespace dustagg {
@@ -68,7 +69,10 @@ nlohmann::json code_json() {
   return {{"name", "dustagg"},
           {"version", kVersion},
           {"git", kGitRevision},
-          {"build", {{"march", DUSTAGG_BUILD_MARCH}, {"vector_options", DUSTAGG_BUILD_VECTOR_OPTIONS}, {"compiler", __VERSION__}}}};
+          {"build", {{"march", DUSTAGG_BUILD_MARCH}, {"vector_options", DUSTAGG_BUILD_VECTOR_OPTIONS}, {"compiler", __VERSION__}}},
+          {"run", {{"threads", current_thread_budget().threads},
+                   {"threads_from", current_thread_budget().reason},
+                   {"wait_policy", wait_policy_description()}}}};
 }
 
 nlohmann::json references_json() {

@@ -17,6 +17,11 @@ inline ContactGeometry contact_geometry(const Vec3& r12, double r1) {
   return {r12 / d, d, 2 * r1 - d};
 }
 
+// A contact is made where two monomers touch, d^2 <= touch_distance2(r1), with a tolerance so that
+// exactly touching bonds of a BCCA (d = 2 r1 up to round-off) count as in contact (PHYSICS.md 2.2).
+inline constexpr double kTouchTolerance = 1e-10;
+inline double touch_distance2(double r1) { return 4 * r1 * r1 * (1 + kTouchTolerance); }
+
 // The state a contact carries from step to step (PHYSICS.md 2.4, 2.7; STYLE 4).
 struct ContactState {
   Vec3 n1;       // contact pointer of particle 1, lab frame, unit

@@ -9,10 +9,13 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <map>
 #include <thread>
+
+#include "dustagg/engine/thread_budget.hpp"
 
 extern char** environ;
 
@@ -25,7 +28,9 @@ std::string self_executable() { return fs::read_symlink("/proc/self/exe").string
 namespace {
 
 // Starts `program args...` with output to `log`; returns the pid (or -1).
-pid_t spawn_task(const StudyTask& t, const RunnerOptions& opt, bool single_thread) {
+// `share`: the task's threads when several tasks share this node's CPUs (threads 0: the task takes
+// the default of thread_budget.hpp, as a program run by hand would).
+pid_t spawn_task(const StudyTask& t, const RunnerOptions& opt, const ThreadBudget& share) {
   fs::create_directories(opt.log_dir);
   const std::string log = (fs::path(opt.log_dir) / (t.id + ".log")).string();
   posix_spawn_file_actions_t fa;
@@ -41,12 +46,15 @@ pid_t spawn_task(const StudyTask& t, const RunnerOptions& opt, bool single_threa
   std::vector<std::string> env_s;
   for (char** e = environ; *e; ++e) {
     const std::string v(*e);
-    if (single_thread && v.rfind("OMP_NUM_THREADS=", 0) == 0) continue;
+    if (share.threads > 0 && (v.rfind("DUSTAGG_THREADS=", 0) == 0 || v.rfind("DUSTAGG_THREADS_REASON=", 0) == 0)) continue;
     // Tasks are plain processes, not MPI ranks: hide the launcher's environment from them.
     if (v.rfind("OMPI_", 0) == 0 || v.rfind("PMIX_", 0) == 0) continue;
     env_s.push_back(v);
   }
-  if (single_thread) env_s.push_back("OMP_NUM_THREADS=1");
+  if (share.threads > 0) {
+    env_s.push_back("DUSTAGG_THREADS=" + std::to_string(share.threads));
+    env_s.push_back("DUSTAGG_THREADS_REASON=" + share.reason);
+  }
   std::vector<char*> envp;
   for (auto& e : env_s) envp.push_back(e.data());
   envp.push_back(nullptr);
@@ -128,7 +136,7 @@ RunnerReport report_of(const Scheduler& s, std::size_t done_before) {
 
 int run_task_now(const StudyTask& task, const RunnerOptions& opt) {
   if (task_done(task)) return 0;
-  const pid_t pid = spawn_task(task, opt, false);
+  const pid_t pid = spawn_task(task, opt, ThreadBudget{0, ""});
   if (pid < 0) return 127;
   return wait_for(pid);
 }
@@ -138,13 +146,13 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
   const std::size_t before = s.count(2);
   Progress prog(tasks.size(), before, opt.progress);
   std::map<pid_t, std::size_t> running;
-  const bool single = opt.jobs > 1;
+  const ThreadBudget share = opt.jobs > 1 ? task_share(opt.jobs, "study run --jobs " + std::to_string(opt.jobs)) : ThreadBudget{0, ""};
   bool interrupted = false;
   while (true) {
     while (!stop.load() && static_cast<int>(running.size()) < opt.jobs) {
       const long i = s.next();
       if (i < 0) break;
-      const pid_t pid = spawn_task(tasks[static_cast<std::size_t>(i)], opt, single);
+      const pid_t pid = spawn_task(tasks[static_cast<std::size_t>(i)], opt, share);
       if (pid < 0) { s.state[static_cast<std::size_t>(i)] = 3; continue; }
       running[pid] = static_cast<std::size_t>(i);
     }
@@ -180,7 +188,16 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   constexpr int kWork = 1, kDone = 2, kQuit = 3;
   if (size < 2) return run_tasks_locally(tasks, opt, stop);
+  // Ranks on one node share its CPUs (the master, rank 0, only schedules).
+  MPI_Comm node;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
+  int node_ranks = 1, master_here = rank == 0 ? 1 : 0;
+  MPI_Comm_size(node, &node_ranks);
+  MPI_Allreduce(MPI_IN_PLACE, &master_here, 1, MPI_INT, MPI_MAX, node);
+  MPI_Comm_free(&node);
+  const int node_workers = std::max(1, node_ranks - master_here);
   if (rank != 0) {
+    const ThreadBudget share = task_share(node_workers, "study run --mpi, " + std::to_string(node_workers) + " worker ranks on this node");
     // Worker: ask for work by reporting (-1) first, then the result of each task.
     long msg[2] = {-1, 0};
     MPI_Send(msg, 2, MPI_LONG, 0, kDone, MPI_COMM_WORLD);
@@ -189,7 +206,7 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
       MPI_Status st;
       MPI_Recv(&task, 1, MPI_LONG, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
       if (st.MPI_TAG == kQuit) break;
-      const pid_t pid = spawn_task(tasks[static_cast<std::size_t>(task)], opt, false);
+      const pid_t pid = spawn_task(tasks[static_cast<std::size_t>(task)], opt, share);
       const int rc = pid < 0 ? 127 : wait_for(pid);
       msg[0] = task;
       msg[1] = rc;

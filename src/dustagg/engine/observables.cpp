@@ -1,0 +1,80 @@
+// What is measured of a state: energy books, momenta, per-monomer dissipation, pressure, a
+// contact's current load.
+#include "dustagg/engine/system.hpp"
+
+#include "dustagg/engine/deterministic_sum.hpp"
+
+namespace dustagg {
+
+EnergyBooks System::energy() const {
+  EnergyBooks b;
+  const Particles& p = particles_;
+  struct Pair2 {
+    double a = 0, b = 0;
+    Pair2& operator+=(const Pair2& o) { a += o.a; b += o.b; return *this; }
+  };
+  const Pair2 k = deterministic_sum<Pair2>(p.size(), [&](std::size_t i) {
+    return Pair2{0.5 * norm2(p.v[i]), 0.5 * params_.I1 * norm2(p.omega[i])};
+  });
+  b.kinetic_translation = k.a;
+  b.kinetic_rotation = k.b;
+  b.elastic = deterministic_sum<ChannelEnergy>(contacts_.size(), [&](std::size_t c) {
+    const auto [i, j] = contacts_.pair[c];
+    const ContactGeometry g = contact_geometry(box_.minimum_image(p.x[i], p.x[j]), params_.r1);
+    return contact_energy(params_, contacts_.state[c], g);
+  });
+  b.dissipated = broken_dissipated_;
+  b.dissipated += deterministic_sum<ChannelEnergy>(contacts_.size(), [&](std::size_t c) { return contacts_.dissipated[c]; });
+  b.created = created_;
+  return b;
+}
+
+std::vector<ChannelEnergy> System::particle_dissipation() const {
+  std::vector<ChannelEnergy> out = particle_books_;
+  out.resize(particles_.size());
+  // Serial over contacts in table order: deterministic, and only called for analyses.
+  for (std::size_t c = 0; c < contacts_.size(); ++c) {
+    const ChannelEnergy half = contacts_.dissipated[c].scaled(0.5);
+    out[contacts_.pair[c][0]] += half;
+    out[contacts_.pair[c][1]] += half;
+  }
+  return out;
+}
+
+Vec3 System::total_momentum() const {
+  return deterministic_sum<Vec3>(particles_.size(), [&](std::size_t i) { return particles_.v[i]; });
+}
+
+Vec3 System::total_angular_momentum() const {
+  return deterministic_sum<Vec3>(particles_.size(), [&](std::size_t i) {
+    return cross(particles_.x[i], particles_.v[i]) + params_.I1 * particles_.omega[i];
+  });
+}
+
+// The load of contact c at the current state, without changing it (a copy of the state goes
+// through the law with no time advance; relaxation damping with the current velocities).
+ContactLoad System::current_load(std::size_t c) const {
+  const auto [i, j] = contacts_.pair[c];
+  ImageShift sh;
+  const Vec3 r12 = box_.minimum_image(particles_.x[i], particles_.x[j], sh);
+  const ContactGeometry g = contact_geometry(r12, params_.r1);
+  ContactState s = contacts_.state[c];
+  ChannelEnergy dis;
+  ContactKinematics k;
+  k.r12 = r12;
+  k.v_rel_half = box_.relative_velocity(particles_.v[i], particles_.v[j], sh);
+  const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
+  return ContactLaw::full<true>(params_, g, 1.0 / g.d, fn, k, 0.0, s, dis);
+}
+
+double System::virial_pressure() const {
+  if (!box_.periodic) return 0.0;
+  const double kin = deterministic_sum<double>(particles_.size(), [&](std::size_t i) { return norm2(particles_.v[i]); });
+  const double vir = deterministic_sum<double>(contacts_.size(), [&](std::size_t c) {
+    const auto [i, j] = contacts_.pair[c];
+    return dot(box_.minimum_image(particles_.x[i], particles_.x[j]), current_load(c).force1);
+  });
+  return (kin + vir) / (3 * box_.L * box_.L * box_.L);
+}
+
+}  // namespace dustagg

@@ -1,0 +1,46 @@
+#pragma once
+// The backend seam: what every stepper (the CPU engine, the reference stepper, a GPU backend) does
+// and shows. A stepper owns a state (particles with the forces at the current time level, the
+// contact table with its history and books, the box, the clock, the books of broken contacts) and
+// advances it by whole steps of PHYSICS.md 3.1. Every stepper is checked in the tests against
+// the reference stepper (engine/reference_stepper.hpp): the same state in, the same bits out.
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "dustagg/engine/box.hpp"
+#include "dustagg/engine/contact_table.hpp"
+#include "dustagg/engine/particles.hpp"
+#include "dustagg/physics/contact_law.hpp"
+
+namespace dustagg {
+
+class Stepper {
+ public:
+  Stepper() = default;
+  Stepper(const Stepper&) = default;
+  Stepper(Stepper&&) = default;
+  Stepper& operator=(const Stepper&) = default;
+  Stepper& operator=(Stepper&&) = default;
+  virtual ~Stepper() = default;
+  // "cpu", "reference", ...: recorded with the outputs.
+  virtual std::string_view backend() const = 0;
+  // nsteps whole steps; a backend that keeps its state elsewhere (device memory) has it back in
+  // the views below when this returns.
+  virtual void run(int64_t nsteps) = 0;
+
+  virtual const ContactParams& params() const = 0;
+  virtual double dt() const = 0;
+  virtual const Box& box() const = 0;
+  virtual const Particles& particles() const = 0;
+  virtual const ContactTable& contacts() const = 0;
+  virtual double time() const = 0;
+  virtual int64_t step_count() const = 0;
+  // Books of contacts already broken, the creation diagnostic E_create, and each monomer's share of
+  // both (PHYSICS.md 2.9).
+  virtual const ChannelEnergy& broken_books() const = 0;
+  virtual double created_energy() const = 0;
+  virtual const std::vector<ChannelEnergy>& particle_books() const = 0;
+};
+
+}  // namespace dustagg

@@ -1,0 +1,105 @@
+#include "dustagg/engine/thread_budget.hpp"
+
+#include <omp.h>
+#include <sched.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace dustagg {
+
+namespace {
+ThreadBudget g_current{0, ""};
+
+// A positive integer from the environment variable, or 0.
+int env_count(const char* name) {
+  const char* v = std::getenv(name);
+  if (!v || !*v) return 0;
+  char* end = nullptr;
+  const long n = std::strtol(v, &end, 10);
+  return (end && *end == '\0' && n > 0 && n < 1'000'000) ? static_cast<int>(n) : 0;
+}
+
+bool under_mpi_launcher() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_RANK", "PMIX_RANK", "MPI_LOCALRANKID"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+constexpr const char* kMarker = "DUSTAGG_WAIT_POLICY_SET";
+}  // namespace
+
+int usable_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0) {
+    const int n = CPU_COUNT(&set);
+    if (n > 0) return n;
+  }
+  const long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 ? static_cast<int>(n) : 1;
+}
+
+ThreadBudget default_thread_budget() {
+  const int cpus = usable_cpus();
+  if (const int n = env_count("OMP_NUM_THREADS")) return {n, "OMP_NUM_THREADS=" + std::to_string(n)};
+  if (const int n = env_count("SLURM_CPUS_PER_TASK")) {
+    const int t = std::min(n, cpus);
+    return {t, "SLURM_CPUS_PER_TASK=" + std::to_string(n) + (t < n ? " (affinity mask: " + std::to_string(cpus) + " CPUs)" : "")};
+  }
+  if (const int n = env_count("DUSTAGG_THREADS")) {
+    const char* why = std::getenv("DUSTAGG_THREADS_REASON");
+    return {n, why && *why ? std::string(why) : "DUSTAGG_THREADS=" + std::to_string(n)};
+  }
+  return {cpus, "affinity mask: " + std::to_string(cpus) + " CPU" + (cpus == 1 ? "" : "s")};
+}
+
+ThreadBudget apply_thread_budget(int requested) {
+  ThreadBudget b = requested > 0 ? ThreadBudget{requested, "--threads " + std::to_string(requested)} : default_thread_budget();
+  omp_set_num_threads(b.threads);
+  g_current = b;
+  return b;
+}
+
+const ThreadBudget& current_thread_budget() {
+  if (g_current.threads == 0) g_current = {omp_get_max_threads(), default_thread_budget().reason};
+  return g_current;
+}
+
+ThreadBudget task_share(int tasks, const std::string& who) {
+  const int cpus = usable_cpus();
+  const long online = sysconf(_SC_NPROCESSORS_ONLN);
+  if (online > 0 && cpus < online)
+    return {cpus, who + ": this process's affinity mask, " + std::to_string(cpus) + " of " + std::to_string(online) + " CPUs"};
+  const int t = std::max(1, cpus / std::max(1, tasks));
+  return {t, who + ": " + std::to_string(t) + " of " + std::to_string(cpus) + " CPUs per task"};
+}
+
+void ensure_wait_policy(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT") || std::getenv(kMarker)) return;
+  if (under_mpi_launcher()) return;
+  const std::string spin = std::to_string(kDefaultSpinCount);
+  if (setenv("GOMP_SPINCOUNT", spin.c_str(), 1) != 0 || setenv(kMarker, "1", 1) != 0) return;
+  execv("/proc/self/exe", argv);
+  // Not re-executed (no /proc): run on with libgomp's own default, and say so in the records.
+  unsetenv("GOMP_SPINCOUNT");
+  setenv(kMarker, "failed", 1);
+}
+
+std::string wait_policy_description() {
+  const char* marker = std::getenv(kMarker);
+  const char* policy = std::getenv("OMP_WAIT_POLICY");
+  const char* spin = std::getenv("GOMP_SPINCOUNT");
+  if (marker && std::string(marker) == "1" && spin) return std::string("GOMP_SPINCOUNT=") + spin + " (dustagg default)";
+  std::string s;
+  if (policy) s = std::string("OMP_WAIT_POLICY=") + policy;
+  if (spin) s += (s.empty() ? "" : ", ") + std::string("GOMP_SPINCOUNT=") + spin;
+  if (!s.empty()) return s + " (user)";
+  if (under_mpi_launcher()) return "libgomp default (under an MPI launcher)";
+  return "libgomp default";
+}
+
+}  // namespace dustagg
