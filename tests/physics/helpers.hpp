@@ -15,6 +15,8 @@
 #include "dustagg/build/aggregate.hpp"
 #include "dustagg/build/first_contact.hpp"
 #include "dustagg/build/random.hpp"
+#include "dustagg/build/compress.hpp"
+#include "dustagg/collide/two_body.hpp"
 #include "dustagg/engine/system.hpp"
 #include "dustagg/physics/contact_law.hpp"
 #include "dustagg/physics/material.hpp"
@@ -101,6 +103,35 @@ inline double equilibrium_bond() { return 2 * ice_constants().r1 - ice_constants
 // use one thread: there is nothing to parallelise, and on a loaded machine every barrier of a
 // 2-thread team can cost a scheduler time slice. Thread-count independence of the results is
 // tested on its own (test_restart_threads.cpp).
+// Two BCCAs of 2^levels monomers (seeds 11 and 23), randomly rotated, approaching head-on at v_m_s
+// and touching within a few steps: contacts are made, slip and (fast enough) break.
+inline System bcca_collision(int levels, double v_m_s, double dt = 0.1) {
+  const auto& mc = ice_constants();
+  Aggregate a = clean_bcca(levels, 11, equilibrium_bond(), 3.0);
+  Aggregate b = clean_bcca(levels, 23, equilibrium_bond(), 3.0);
+  Rng rng(8);
+  rotate_rigidly(a, random_rotation(rng));
+  rotate_rigidly(b, random_rotation(rng));
+  TwoBodyOptions opt;
+  opt.v_rel = v_m_s / mc.v_unit_m_s;
+  opt.gap = 2.0;
+  return make_system(place_two_bodies(std::move(a), std::move(b), opt, mc.r1), ice_params(), dt);
+}
+
+// A 128-monomer BCCA in the periodic cell in which it first touches its own images (positions
+// wrapped into the cell), with relaxation damping 0.01: the compression path's ingredients.
+inline System damped_periodic_cell() {
+  const auto& mc = ice_constants();
+  Aggregate cell = make_initial_cell(clean_bcca(7, 5, equilibrium_bond(), 3.0), mc.r1);
+  const double L1 = first_image_contact_side(cell, mc.r1);
+  cell.box.L = L1;
+  for (Vec3& p : cell.particles.x)
+    for (int k = 0; k < 3; ++k) p[k] -= L1 * std::floor(p[k] / L1);
+  ContactParams p = ice_params();
+  p.damping = 0.01;
+  return make_system(std::move(cell), p, 0.1);
+}
+
 class ScopedThreads {
  public:
   explicit ScopedThreads(int n) : saved_(omp_get_max_threads()) { omp_set_num_threads(n); }

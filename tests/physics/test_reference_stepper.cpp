@@ -9,8 +9,6 @@
 #include <utility>
 
 #include "bitwise.hpp"
-#include "dustagg/build/compress.hpp"
-#include "dustagg/collide/two_body.hpp"
 #include "dustagg/engine/reference_stepper.hpp"
 #include "helpers.hpp"
 
@@ -19,18 +17,7 @@ namespace {
 using namespace dustagg;
 using tsupport::ScopedThreads;
 
-System collision(double v_m_s) {
-  const auto& mc = tsupport::ice_constants();
-  Aggregate a = tsupport::clean_bcca(6, 11, tsupport::equilibrium_bond(), 3.0);
-  Aggregate b = tsupport::clean_bcca(6, 23, tsupport::equilibrium_bond(), 3.0);
-  Rng rng(8);
-  rotate_rigidly(a, random_rotation(rng));
-  rotate_rigidly(b, random_rotation(rng));
-  TwoBodyOptions opt;
-  opt.v_rel = v_m_s / mc.v_unit_m_s;
-  opt.gap = 2.0;  // touching within a few steps
-  return make_system(place_two_bodies(std::move(a), std::move(b), opt, mc.r1), tsupport::ice_params(), 0.1);
-}
+System collision(double v_m_s) { return tsupport::bcca_collision(6, v_m_s); }
 
 // Every contact's load in this step: the engine's against the reference's (NaN for a contact that
 // broke, in both), and then the whole state.
@@ -92,15 +79,7 @@ TEST(ReferenceStepper, CollisionWithSlipsBreakingAndCreation) {
 }
 
 TEST(ReferenceStepper, PeriodicDampedCompression) {
-  const auto& mc = tsupport::ice_constants();
-  Aggregate cell = make_initial_cell(tsupport::clean_bcca(7, 5, tsupport::equilibrium_bond(), 3.0), mc.r1);
-  const double L1 = first_image_contact_side(cell, mc.r1);
-  cell.box.L = L1;
-  for (Vec3& p : cell.particles.x)
-    for (int k = 0; k < 3; ++k) p[k] -= L1 * std::floor(p[k] / L1);
-  ContactParams p = tsupport::ice_params();
-  p.damping = 0.01;
-  const Events e = compare_steps(make_system(std::move(cell), p, 0.1), 2, 1200, 2e-3 * 0.1);
+  const Events e = compare_steps(tsupport::damped_periodic_cell(), 2, 1200, 2e-3 * 0.1);
   EXPECT_GT(e.made, 3);  // contacts through the cell's faces
   EXPECT_GT(e.dissipated.damp, 0.0);
 }

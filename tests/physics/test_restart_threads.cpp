@@ -1,5 +1,6 @@
-// Determinism of the engine: a run continued from a checkpoint (write_state/read_state) and runs on
-// different OpenMP thread counts are bit-for-bit identical to the straight run. The scenario is a
+// Determinism of the engine: a run continued from a checkpoint (write_state/read_state), fused
+// runs and the contact-order restoration are bit-for-bit identical to the straight run (thread
+// counts 1-8: test_thread_counts.cpp). The scenario is a
 // friction-on collision of two 64-monomer aggregates at 5 m/s, so that contacts are made and
 // pointers slip during the run (and after the restart point).
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include "dustagg/build/compress.hpp"
 #include "dustagg/collide/two_body.hpp"
 #include "dustagg/engine/checkpoint.hpp"
+#include "bitwise.hpp"
 #include "helpers.hpp"
 
 namespace {
@@ -21,48 +23,9 @@ namespace {
 using namespace dustagg;
 using dustagg::tsupport::ScopedThreads;
 
-System collision(double dt, double v_m_s = 5.0) {
-  const auto& mc = tsupport::ice_constants();
-  Aggregate a = tsupport::clean_bcca(6, 11, tsupport::equilibrium_bond(), 3.0);
-  Aggregate b = tsupport::clean_bcca(6, 23, tsupport::equilibrium_bond(), 3.0);
-  Rng rng(8);
-  rotate_rigidly(a, random_rotation(rng));
-  rotate_rigidly(b, random_rotation(rng));
-  TwoBodyOptions opt;
-  opt.v_rel = v_m_s / mc.v_unit_m_s;
-  opt.gap = 2.0;  // touching within a few steps
-  return make_system(place_two_bodies(std::move(a), std::move(b), opt, mc.r1), tsupport::ice_params(), dt);
-}
+System collision(double dt, double v_m_s = 5.0) { return tsupport::bcca_collision(6, v_m_s, dt); }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
-}
-bool same_bits(const ChannelEnergy& a, const ChannelEnergy& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-
-void expect_bitwise_equal(const System& a, const System& b) {
-  EXPECT_EQ(a.step_count(), b.step_count());
-  EXPECT_EQ(std::memcmp(&a.params(), &b.params(), sizeof(ContactParams)), 0);
-  const double ta = a.time(), tb = b.time();
-  EXPECT_EQ(std::memcmp(&ta, &tb, sizeof ta), 0) << ta << " vs " << tb;
-  EXPECT_TRUE(same_bits(a.particles().x, b.particles().x)) << "positions";
-  EXPECT_TRUE(same_bits(a.particles().v, b.particles().v)) << "velocities";
-  EXPECT_TRUE(same_bits(a.particles().omega, b.particles().omega)) << "spins";
-  EXPECT_TRUE(same_bits(a.particles().force, b.particles().force)) << "forces";
-  EXPECT_TRUE(same_bits(a.particles().torque, b.particles().torque)) << "torques";
-  EXPECT_TRUE(same_bits(a.contacts().pair, b.contacts().pair)) << "contact pairs";
-  ASSERT_EQ(a.contacts().size(), b.contacts().size());
-  for (std::size_t c = 0; c < a.contacts().size(); ++c) {
-    const ContactState &sa = a.contacts().state[c], &sb = b.contacts().state[c];
-    ASSERT_TRUE(sa.n1 == sb.n1 && sa.n2 == sb.n2 && sa.nc_prev == sb.nc_prev &&
-                std::memcmp(&sa.phi, &sb.phi, sizeof sa.phi) == 0)
-        << "contact state " << c;
-    ASSERT_TRUE(same_bits(a.contacts().dissipated[c], b.contacts().dissipated[c])) << "contact books " << c;
-  }
-  EXPECT_TRUE(same_bits(a.broken_books(), b.broken_books()));
-  const double ca = a.created_energy(), cb = b.created_energy();
-  EXPECT_EQ(std::memcmp(&ca, &cb, sizeof ca), 0);
-}
+void expect_bitwise_equal(const System& a, const System& b) { tsupport::expect_same_state(a, b); }
 
 constexpr int kSteps = 2000;
 
@@ -126,26 +89,6 @@ TEST(Restart, RejectsCorruptState) {
   bad[0] = 'X';
   std::stringstream bad_magic(bad, std::ios::in | std::ios::binary);
   EXPECT_THROW(read_state(bad_magic), std::runtime_error);
-}
-
-TEST(Threads, ResultsDoNotDependOnThreadCount) {
-  // omp_set_num_threads(1) vs (2): bitwise identical. 300 steps: the bodies are in contact and
-  // pointers slip; kept short because a 2-thread team is slow on a loaded 2-core machine.
-  // The system is far below the size at which the engine forks a team; set_parallel_min(0) makes it
-  // fork anyway, so that the two-part path (border particles, per-part event lists) really runs.
-  auto run_with = [](int threads) {
-    ScopedThreads t(threads);
-    System sys = collision(0.1);
-    sys.set_parallel_min(0);
-    sys.run(300);
-    return sys;
-  };
-  const System one = run_with(1);
-  ASSERT_GT(one.contacts().size(), 126u);  // a contact between the bodies exists
-  ASSERT_GT(one.energy().dissipated.roll, 0.0);  // and pointers have slipped
-  ASSERT_GT(one.created_energy(), 0.0);
-  const System two = run_with(2);
-  expect_bitwise_equal(one, two);
 }
 
 TEST(Run, FusedStepsEqualSingleStepsBitForBit) {
@@ -259,36 +202,6 @@ TEST(Threads, ContactOrderRestoredOnScheduleWithoutThreadDependence) {
   const System one = run_with(1, k + 1);
   const System two = run_with(2, k + 1);
   EXPECT_TRUE(one.contacts_sorted());
-  expect_bitwise_equal(one, two);
-}
-
-TEST(Threads, PeriodicDampedCompressionDoesNotDependOnThreadCount) {
-  // The compression path (periodic minimum images, moving boundaries, relaxation damping): a BCCA
-  // in its periodic cell squeezed against its own images, on 1 and 2 threads, forced parallel.
-  const auto& mc = tsupport::ice_constants();
-  auto run_with = [&](int threads) {
-    ScopedThreads t(threads);
-    Aggregate cell = make_initial_cell(tsupport::clean_bcca(7, 5, tsupport::equilibrium_bond(), 3.0), mc.r1);
-    const double L1 = first_image_contact_side(cell, mc.r1);
-    cell.box.L = L1;
-    for (Vec3& p : cell.particles.x)
-      for (int k = 0; k < 3; ++k) p[k] -= L1 * std::floor(p[k] / L1);
-    ContactParams p = tsupport::ice_params();
-    p.damping = 0.01;
-    System sys = make_system(std::move(cell), p, 0.1);
-    sys.set_parallel_min(0);
-    const double rate = 2e-3;  // fast: the images are pushed into each other within the run
-    for (int k = 1; k <= 1500; ++k) {
-      const double L = L1 * std::exp(-rate * 0.1 * k);
-      sys.set_box(L, -rate * L);
-      sys.step();
-    }
-    return sys;
-  };
-  const System one = run_with(1);
-  ASSERT_GT(one.contacts().size(), 130u);  // contacts beyond the 127 bonds, through the faces
-  ASSERT_GT(one.energy().dissipated.damp, 0.0);
-  const System two = run_with(2);
   expect_bitwise_equal(one, two);
 }
 
