@@ -12,6 +12,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(DUSTAGG_BUILD_TESTS "Build the test suite" ON)
 option(DUSTAGG_BUILD_BENCH "Build Google Benchmark microbenchmarks" ON)
+option(DUSTAGG_FUZZ "Build the libFuzzer harness of the readers (clang; validation/fuzz/run.sh)" OFF)
 
 find_package(OpenMP REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
@@ -21,6 +22,8 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(SQLite3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+# XXH64 checksums of every binary file (io/record.cpp).
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 
 # The code version recorded in every output file: regenerated at every build (cmake/version.cmake).
 set(DUSTAGG_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/dustagg/version.hpp)
@@ -73,6 +76,9 @@ if(_dustagg_march)
 endif()
 
 add_subdirectory(src/dustagg)
+if(DUSTAGG_FUZZ)
+  add_subdirectory(validation/fuzz)
+endif()
 if(DUSTAGG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

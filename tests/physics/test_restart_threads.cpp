@@ -1,4 +1,4 @@
-// Determinism of the engine: a run continued from a checkpoint (write_state/read_state) and runs on
+// Determinism of the engine: a run continued from a checkpoint (io/checkpoint_file.hpp) and runs on
 // different OpenMP thread counts are bit-for-bit identical to the straight run. The scenario is a
 // friction-on collision of two 64-monomer aggregates at 5 m/s, so that contacts are made and
 // pointers slip during the run (and after the restart point).
@@ -7,13 +7,18 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
+#include <unistd.h>
 #include <string>
 #include <utility>
 
 #include "dustagg/build/compress.hpp"
 #include "dustagg/collide/two_body.hpp"
-#include "dustagg/engine/checkpoint.hpp"
+#include "dustagg/io/checkpoint_file.hpp"
+#include "dustagg/io/input_error.hpp"
 #include "helpers.hpp"
 
 namespace {
@@ -66,66 +71,75 @@ void expect_bitwise_equal(const System& a, const System& b) {
 
 constexpr int kSteps = 2000;
 
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::string temp_checkpoint(const char* name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("dustagg-restart-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+const nlohmann::json kIdentity = {{"test", "restart"}};
+
 TEST(Restart, CheckpointContinuesBitForBit) {
-  // N steps straight vs N/2 steps, write_state, read_state into a fresh System, N/2 more.
+  // N steps straight vs N/2 steps, a checkpoint (named fields), read into a fresh System, N/2 more.
   ScopedThreads one(1);
   System straight = collision(0.1);
   straight.run(kSteps / 2);
   const std::size_t contacts_mid = straight.contacts().size();
   const double created_mid = straight.created_energy();
-  std::stringstream file(std::ios::in | std::ios::out | std::ios::binary);
-  write_state(file, straight);
+  const std::string path = temp_checkpoint("a.checkpoint");
+  remove_checkpoint(path);
+  write_checkpoint(path, "test", kIdentity, {{"k", 1}}, straight);
   straight.run(kSteps / 2);
   // The second half must exercise contact creation, or the restart of the neighbour bookkeeping goes
   // untested.
   ASSERT_NE(straight.created_energy(), created_mid) << "no contact made after the checkpoint";
   ASSERT_NE(straight.contacts().size(), contacts_mid);
 
-  System resumed = read_state(file);
+  auto ck = find_checkpoint(path, "test", kIdentity);
+  ASSERT_TRUE(ck.has_value());
+  EXPECT_EQ(ck->run["k"], 1);
+  System resumed = std::move(ck->sys);
   EXPECT_EQ(resumed.step_count(), kSteps / 2);
   // A freshly read state writes back to the same bytes.
-  std::stringstream again(std::ios::in | std::ios::out | std::ios::binary);
-  write_state(again, resumed);
-  EXPECT_EQ(again.str(), file.str());
+  const std::string again = temp_checkpoint("b.checkpoint");
+  remove_checkpoint(again);
+  write_checkpoint(again, "test", kIdentity, {{"k", 1}}, resumed);
+  EXPECT_EQ(read_bytes(again), read_bytes(path));
   resumed.run(kSteps / 2);
   expect_bitwise_equal(straight, resumed);
+  remove_checkpoint(path);
+  remove_checkpoint(again);
 }
 
-TEST(Restart, ReadsVersionOneStates) {
-  // Version 1 also stored each contact's latest loads, between the contact books and the monomer
-  // books. Such a file (made here from a version 2 one) still reads, to the same state.
+TEST(Restart, DamagedCheckpointFallsBackToThePreviousOne) {
+  // A damaged checkpoint is never used: the previous one (PATH.prev) is, or none; another run's
+  // checkpoint is an error, not a silent restart.
   ScopedThreads one(1);
   System sys = collision(0.1);
-  sys.run(200);
-  std::stringstream v2(std::ios::in | std::ios::out | std::ios::binary);
-  write_state(v2, sys);
-  std::string bytes = v2.str();
-  const std::size_t nc = sys.contacts().size(), n = sys.particles().size();
-  const std::size_t books_at = bytes.size() - (sizeof(uint64_t) + n * sizeof(ChannelEnergy));
-  std::string loads(sizeof(uint64_t) + nc * sizeof(ContactLoad), '\0');
-  const uint64_t count = nc;
-  std::memcpy(loads.data(), &count, sizeof count);
-  bytes.insert(books_at, loads);
-  const uint32_t version = 1;
-  std::memcpy(bytes.data() + 8, &version, sizeof version);  // after the 8-byte magic
-  std::stringstream v1(bytes, std::ios::in | std::ios::binary);
-  const System back = read_state(v1);
-  expect_bitwise_equal(sys, back);
-}
-
-TEST(Restart, RejectsCorruptState) {
-  // read_state names what is wrong instead of reading garbage.
-  ScopedThreads one(1);
-  System sys = collision(0.1);
-  std::stringstream file(std::ios::in | std::ios::out | std::ios::binary);
-  write_state(file, sys);
-  const std::string bytes = file.str();
-  std::stringstream truncated(bytes.substr(0, bytes.size() / 2), std::ios::in | std::ios::binary);
-  EXPECT_THROW(read_state(truncated), std::runtime_error);
-  std::string bad = bytes;
-  bad[0] = 'X';
-  std::stringstream bad_magic(bad, std::ios::in | std::ios::binary);
-  EXPECT_THROW(read_state(bad_magic), std::runtime_error);
+  const std::string path = temp_checkpoint("c.checkpoint");
+  remove_checkpoint(path);
+  write_checkpoint(path, "test", kIdentity, {{"k", 1}}, sys);
+  sys.run(50);
+  write_checkpoint(path, "test", kIdentity, {{"k", 2}}, sys);  // the first becomes c.checkpoint.prev
+  ASSERT_EQ(find_checkpoint(path, "test", kIdentity)->run["k"], 2);
+  std::string bytes = read_bytes(path);
+  bytes[bytes.size() / 2] ^= 0x10;  // one flipped bit in the data block
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+  auto back = find_checkpoint(path, "test", kIdentity);
+  ASSERT_TRUE(back.has_value());
+  EXPECT_EQ(back->run["k"], 1);
+  EXPECT_EQ(back->sys.step_count(), 0);
+  std::ofstream(path + ".prev", std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() / 3);
+  EXPECT_FALSE(find_checkpoint(path, "test", kIdentity).has_value());
+  write_checkpoint(path, "test", kIdentity, {{"k", 3}}, sys);
+  EXPECT_THROW(find_checkpoint(path, "test", {{"test", "another run"}}), InputError);
+  EXPECT_FALSE(find_checkpoint(path, "another driver", kIdentity).has_value());
+  remove_checkpoint(path);
 }
 
 TEST(Threads, ResultsDoNotDependOnThreadCount) {

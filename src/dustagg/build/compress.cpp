@@ -157,29 +157,17 @@ double first_image_contact_side(const Aggregate& cell, double r1) {
   return L1 > 4 * r1 ? std::min(L1, L0) : L0;
 }
 
-StepTimers compress_cell(Aggregate cell, const ContactParams& params, const CompressOptions& opt,
-                   const CompressCallbacks& cb, double start_time, int64_t start_step) {
-  if (!cell.box.periodic) throw std::invalid_argument("compress_cell needs a periodic cell");
+namespace {
+
+// The compression loop from a cursor; `first_row` writes the log row of the starting state.
+StepTimers run_compression(System& sys, const CompressOptions& opt, const CompressCallbacks& cb, CompressCursor& cur,
+                           bool first_row, bool* interrupted) {
   if (!(opt.strain_rate > 0) || !(opt.dt > 0)) throw std::invalid_argument("strain rate and dt must be positive");
-  const double r1 = params.r1;
-  const std::size_t n = cell.size();
+  const double r1 = sys.params().r1;
+  const std::size_t n = sys.particles().size();
   std::vector<double> targets = opt.targets;
   std::sort(targets.begin(), targets.end());
-  const double phi0 = cell_filling_factor(n, cell.box.L, r1);
-  for (double t : targets)
-    if (!(t > phi0 && t < kPhiMax)) throw std::invalid_argument("targets must lie between the cell's filling factor and 0.74");
-
-  if (opt.fast_approach) {
-    const double L1 = first_image_contact_side(cell, r1);
-    cell.box.L = L1;
-    for (Vec3& p : cell.particles.x)
-      for (int k = 0; k < 3; ++k) p[k] -= L1 * std::floor(p[k] / L1);
-  }
-  ContactParams p = params;
-  p.damping = opt.damping;
-  sort_for_locality(cell, r1);
-  System sys = make_system(std::move(cell), p, opt.dt);
-  sys.restore_clock(start_time, start_step);
+  if (interrupted) *interrupted = false;
 
   const auto log_steps = std::max<int64_t>(1, std::llround(opt.log_every / opt.dt));
   const double t_begin = sys.time();
@@ -198,41 +186,89 @@ StepTimers compress_cell(Aggregate cell, const ContactParams& params, const Comp
     if (cb.progress)
       cb.progress({sys.time(), cell_filling_factor(n, sys.box().L, r1), sys.box().L, remaining, sys.time() - t_begin});
     ScopedTimer timer(sys.timers().output);
-    if (cb.checkpoint) cb.checkpoint(sys);
+    if (cb.checkpoint) cb.checkpoint(sys, cur, false);
+  };
+  // After each step: true when a stop was asked for (the checkpoint is then written).
+  auto stopping = [&] {
+    if (!cb.stop || !cb.stop()) return false;
+    ScopedTimer timer(sys.timers().output);
+    if (cb.checkpoint) cb.checkpoint(sys, cur, true);
+    if (interrupted) *interrupted = true;
+    return true;
   };
   auto remaining_time = [&](double L, std::size_t next) {
     const double L_last = cell_side_for(n, targets.back(), r1);
     return std::log(L / L_last) / opt.strain_rate + opt.hold_time * static_cast<double>(targets.size() - next);
   };
 
-  emit(remaining_time(sys.box().L, 0));
-  for (std::size_t next = 0; next < targets.size(); ++next) {
-    const double L_target = cell_side_for(n, targets[next], r1);
-    const double L_s = sys.box().L;
-    int64_t k = 0;
-    // L(t) = L_s exp(-C_v (t - t_s)) evaluated from the step count (no drift), clamped to hit
-    // the target side exactly on the step that crosses it.
-    while (sys.box().L > L_target) {
-      ++k;
-      double L = L_s * std::exp(-opt.strain_rate * opt.dt * static_cast<double>(k));
-      if (L < L_target) L = L_target;
-      sys.set_box(L, -opt.strain_rate * L);
-      sys.step();
-      if (sys.step_count() % log_steps == 0) emit(remaining_time(L, next));
+  if (first_row) emit(remaining_time(sys.box().L, cur.next));
+  for (; cur.next < targets.size(); ++cur.next) {
+    const double L_target = cell_side_for(n, targets[cur.next], r1);
+    if (cur.held < 0) {
+      // L(t) = L_s exp(-C_v (t - t_s)) evaluated from the step count (no drift), clamped to hit
+      // the target side exactly on the step that crosses it.
+      while (sys.box().L > L_target) {
+        ++cur.k;
+        double L = cur.L_start * std::exp(-opt.strain_rate * opt.dt * static_cast<double>(cur.k));
+        if (L < L_target) L = L_target;
+        sys.set_box(L, -opt.strain_rate * L);
+        sys.step();
+        if (sys.step_count() % log_steps == 0) emit(remaining_time(L, cur.next));
+        if (stopping()) return sys.timers();
+      }
+      cur.held = 0;
     }
     if (opt.hold_time > 0) {
       sys.set_box(L_target, 0.0);
       const auto hold_steps = std::llround(opt.hold_time / opt.dt);
-      for (int64_t h = 0; h < hold_steps; ++h) {
+      while (cur.held < hold_steps) {
         sys.step();
-        if (sys.step_count() % log_steps == 0) emit(remaining_time(L_target, next) - opt.hold_time * (h + 1) / hold_steps);
+        ++cur.held;
+        if (sys.step_count() % log_steps == 0)
+          emit(remaining_time(L_target, cur.next) - opt.hold_time * static_cast<double>(cur.held) / hold_steps);
+        if (stopping()) return sys.timers();
       }
     }
     log_row();
-    ScopedTimer timer(sys.timers().output);
-    if (cb.snapshot) cb.snapshot(targets[next], sys);
+    {
+      ScopedTimer timer(sys.timers().output);
+      if (cb.snapshot) cb.snapshot(targets[cur.next], sys);
+    }
+    cur.L_start = sys.box().L;
+    cur.k = 0;
+    cur.held = -1;
   }
   return sys.timers();
+}
+
+}  // namespace
+
+StepTimers compress_cell(Aggregate cell, const ContactParams& params, const CompressOptions& opt,
+                   const CompressCallbacks& cb, double start_time, int64_t start_step, bool* interrupted) {
+  if (!cell.box.periodic) throw std::invalid_argument("compress_cell needs a periodic cell");
+  const double r1 = params.r1;
+  const double phi0 = cell_filling_factor(cell.size(), cell.box.L, r1);
+  for (double t : opt.targets)
+    if (!(t > phi0 && t < kPhiMax)) throw std::invalid_argument("targets must lie between the cell's filling factor and 0.74");
+  if (opt.fast_approach) {
+    const double L1 = first_image_contact_side(cell, r1);
+    cell.box.L = L1;
+    for (Vec3& p : cell.particles.x)
+      for (int k = 0; k < 3; ++k) p[k] -= L1 * std::floor(p[k] / L1);
+  }
+  ContactParams p = params;
+  p.damping = opt.damping;
+  sort_for_locality(cell, r1);
+  System sys = make_system(std::move(cell), p, opt.dt);
+  sys.restore_clock(start_time, start_step);
+  CompressCursor cur;
+  cur.L_start = sys.box().L;
+  return run_compression(sys, opt, cb, cur, true, interrupted);
+}
+
+StepTimers continue_compression(System& sys, const CompressOptions& opt, const CompressCallbacks& cb, CompressCursor cur,
+                                bool* interrupted) {
+  return run_compression(sys, opt, cb, cur, false, interrupted);
 }
 
 }  // namespace dustagg

@@ -44,11 +44,21 @@ struct CompressProgress {
   double time_done;          // t_c of dynamics done in this call
 };
 
+// Where a compression stands between two steps, so that a checkpoint continues it exactly.
+struct CompressCursor {
+  std::size_t next = 0;    // index (in the sorted targets) of the target being approached or held
+  double L_start = 0;      // L_s of the current approach
+  int64_t k = 0;           // steps into it: L = L_s exp(-C_v dt k)
+  int64_t held = -1;       // steps of the hold at target `next` done; -1 while approaching
+};
+
 struct CompressCallbacks {
   std::function<void(const CompressRow&)> log;
   std::function<void(double target, const System&)> snapshot;  // at each target (box at L_target)
   std::function<void(const CompressProgress&)> progress;       // once per log row
-  std::function<void(const System&)> checkpoint;                // once per log row; may ignore
+  // Once per log row (stopping = false; may ignore) and when `stop` asks for it (stopping = true).
+  std::function<void(const System&, const CompressCursor&, bool stopping)> checkpoint;
+  std::function<bool()> stop;                                   // polled after every step
 };
 
 // The initial periodic box of 6.1 for an open aggregate: L0 = max extent + 2 r1, enlarged by 1%
@@ -65,7 +75,12 @@ std::size_t new_touching_pairs(const Aggregate& cell, double L, double r1);
 // Runs the compression from cell (periodic, at rest or continuing) through all targets.
 // start_time / start_step continue the clock of a resumed cell. Returns where the time went.
 StepTimers compress_cell(Aggregate cell, const ContactParams& params, const CompressOptions& opt,
-                   const CompressCallbacks& cb, double start_time = 0, int64_t start_step = 0);
+                   const CompressCallbacks& cb, double start_time = 0, int64_t start_step = 0,
+                   bool* interrupted = nullptr);
+// Continues a compression from a checkpoint's state and cursor (no log row at the start: the run
+// that wrote the checkpoint has written it). Both return with `interrupted` when `stop` said so.
+StepTimers continue_compression(System& sys, const CompressOptions& opt, const CompressCallbacks& cb, CompressCursor cur,
+                                bool* interrupted = nullptr);
 
 // Tatsuuma et al. (2023) compressive strength, PHYSICS.md 6.4: E_roll / r1^3 (1/phi - 1/phi_max)^-3
 // (in the units E_roll and r1 are given in).

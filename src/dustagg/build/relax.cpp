@@ -85,31 +85,48 @@ void remove_rigid_motion(Aggregate& agg, double I1) {
 }
 
 RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOptions& opt,
-                            const RelaxCallback& progress) {
+                            const RelaxCallback& progress, RelaxHooks* hooks) {
   if (agg.box.periodic) throw std::invalid_argument("relax_aggregate is for open aggregates");
   if (!(opt.sample_every > 0) || !(opt.dt > 0)) throw std::invalid_argument("relaxation needs positive dt and sampling");
   RelaxReport rep;
   rep.monomers_before = agg.size();
   rep.contacts_before = agg.contacts.size();
   params.damping = opt.damping;
-  sort_for_locality(agg, params.r1);
-  System sys = make_system(std::move(agg), params, opt.dt);
+  System fresh;
+  if (!(hooks && hooks->resume)) {
+    sort_for_locality(agg, params.r1);
+    fresh = make_system(std::move(agg), params, opt.dt);
+  }
+  System& sys = hooks && hooks->resume ? *hooks->resume : fresh;
   const auto steps_per_sample = std::max<int64_t>(1, std::llround(opt.sample_every / opt.dt));
-  std::size_t last_count = sys.contacts().size();
-  double last_change = 0, t = 0, ke = 0;
+  RelaxCursor cur = hooks && hooks->resume ? hooks->cursor : RelaxCursor{};
+  if (cur.last_count < 0) cur.last_count = static_cast<int64_t>(sys.contacts().size());
+  double t = sys.time(), ke = 0;
   while (true) {
-    sys.run(steps_per_sample);
+    // To the next sample (a multiple of steps_per_sample from the start), in pieces so that a
+    // stop request is answered within kRelaxStopPoll steps; run() in pieces gives the same bits.
+    const int64_t until = (sys.step_count() / steps_per_sample + 1) * steps_per_sample;
+    while (sys.step_count() < until) {
+      if (hooks && hooks->stop && hooks->stop()) {
+        if (hooks->checkpoint) hooks->checkpoint(sys, cur, true);
+        rep.interrupted = true;
+        rep.timers = sys.timers();
+        return rep;
+      }
+      sys.run(std::min(kRelaxStopPoll, until - sys.step_count()));
+    }
     t = sys.time();
-    const std::size_t count = sys.contacts().size();
-    if (count != last_count) { last_count = count; last_change = t; }
+    const auto count = static_cast<int64_t>(sys.contacts().size());
+    if (count != cur.last_count) { cur.last_count = count; cur.last_change = t; }
     {
       ScopedTimer timer(sys.timers().analysis);
       ke = internal_kinetic_energy_per_monomer(sys);
     }
-    if (progress) progress({t, count, ke, t - last_change});
+    if (progress) progress({t, static_cast<std::size_t>(count), ke, t - cur.last_change});
     // A19: constant contact count for stable_time and nearly at rest, after min_time; or the cap.
-    if (t >= opt.min_time && t - last_change >= opt.stable_time && ke < opt.ke_per_monomer) { rep.converged = true; break; }
+    if (t >= opt.min_time && t - cur.last_change >= opt.stable_time && ke < opt.ke_per_monomer) { rep.converged = true; break; }
     if (t >= opt.max_time) break;
+    if (hooks && hooks->checkpoint) hooks->checkpoint(sys, cur, false);
   }
   rep.time = t;
   rep.ke_per_monomer = ke;

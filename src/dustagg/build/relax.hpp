@@ -32,14 +32,33 @@ struct RelaxReport {
   std::size_t contacts_before = 0, contacts_after = 0;
   double ke_per_monomer = 0;  // at the stop (largest component, its COM frame)
   StepTimers timers;          // where the time went (the criterion's checks count as analysis)
+  bool interrupted = false;   // stopped by RelaxHooks::stop (a checkpoint was written)
 };
 
 struct RelaxProgress { double time; std::size_t contacts; double ke_per_monomer; double stable_for; };
 using RelaxCallback = std::function<void(const RelaxProgress&)>;
 
+// Where the stop criterion stands: the contact count at the last sample and when it last changed.
+struct RelaxCursor {
+  int64_t last_count = -1;  // -1: not sampled yet (the count of the starting state)
+  double last_change = 0;
+};
+// Checkpoints of a long relaxation. `stop` is polled every kRelaxStopPoll steps; when it says so,
+// `checkpoint` gets the state and relax_aggregate returns with `interrupted` set (agg is then
+// unspecified).
+// `checkpoint` is also offered the state after every sample (stopping = false; it may ignore it).
+// With `resume`, the relaxation continues that state (from a checkpoint) instead of starting from agg.
+struct RelaxHooks {
+  std::function<bool()> stop;
+  std::function<void(const System&, const RelaxCursor&, bool stopping)> checkpoint;
+  System* resume = nullptr;
+  RelaxCursor cursor;
+};
+inline constexpr int64_t kRelaxStopPoll = 100;
+
 // Relaxes agg in place (open boundaries). params.damping is overridden by opt.damping.
 RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOptions& opt,
-                            const RelaxCallback& progress = {});
+                            const RelaxCallback& progress = {}, RelaxHooks* hooks = nullptr);
 
 // Subtracts the centre-of-mass velocity and the rigid rotation carrying the total angular
 // momentum about the centre of mass (sum of m x*v + I1 omega), so both vanish.

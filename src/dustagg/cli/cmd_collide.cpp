@@ -2,7 +2,6 @@
 #include <nlohmann/json.hpp>
 
 #include <atomic>
-#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -10,16 +9,12 @@
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
 #include "dustagg/collide/collision_run.hpp"
+#include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
 
 namespace fs = std::filesystem;
 
 namespace dustagg::cli {
-
-namespace {
-std::atomic<bool> g_stop{false};
-extern "C" void on_stop_signal(int) { g_stop.store(true); }
-}  // namespace
 
 namespace {
 // The timing breakdown of the run (summary.json's timing_s), on stderr beside the progress line.
@@ -90,12 +85,10 @@ void add_collide_command(CLI::App& app) {
       if (!a->force) throw InputError(a->out, "holds a finished run (summary.json); use --force to overwrite or pick another directory");
       fs::remove(summary);
     }
-    if (a->force) fs::remove(fs::path(a->out) / "checkpoint.bin");
+    if (a->force) remove_checkpoint((fs::path(a->out) / "checkpoint.bin").string());
     a->cfg.progress = !a->quiet;
-    std::signal(SIGINT, on_stop_signal);
-    std::signal(SIGTERM, on_stop_signal);
-    const RunStatus st = run_collision(a->cfg, in, a->out, g_stop);
-    if (st == RunStatus::Interrupted) std::exit(130);
+    const RunStatus st = run_collision(a->cfg, in, a->out, stop_on_signals());
+    if (st == RunStatus::Interrupted) std::exit(kInterruptedExit);
     print_timing_breakdown(summary.string());
     fmt::print("{}\n", summary.string());
   });

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <memory>
 #include <sstream>
 
@@ -14,7 +16,10 @@
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
 #include "dustagg/cli/prepare_common.hpp"
+#include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
+
+namespace fs = std::filesystem;
 
 namespace dustagg::cli {
 
@@ -62,11 +67,11 @@ void add_compress_command(CLI::App& app) {
     std::string in, prefix;
     std::vector<double> phi;
     double rate = kDefaultStrainRate, damping = 0.01, dt = 0.1, log_every = 100, hold = 0, checkpoint_min = 30;
-    bool no_fast = false;
+    bool no_fast = false, force = false;
     int threads = 0;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("input", a->in, "aggregate (.agg) to compress, or a checkpoint / cell to continue")->required();
+  cmd->add_option("input", a->in, "aggregate (.agg) to compress (the same command after an interruption resumes), or a cell to continue")->required();
   cmd->add_option("--phi", a->phi, "target filling factors, comma separated (e.g. 0.4,0.45,0.5)")->required()->delimiter(',');
   cmd->add_option("--strain-rate", a->rate, "C_v in 1/t_c; see docs/preparation.md")->capture_default_str();
   cmd->add_option("--damping", a->damping, "k_n of the relaxation damping (PHYSICS.md 4)")->capture_default_str();
@@ -75,6 +80,7 @@ void add_compress_command(CLI::App& app) {
   cmd->add_option("--hold", a->hold, "t_c held at fixed L at each target before writing it")->capture_default_str();
   cmd->add_option("--checkpoint-every", a->checkpoint_min, "wall minutes between checkpoints (0: none)")->capture_default_str();
   cmd->add_flag("--no-fast-approach", a->no_fast, "run the dynamics from L0 instead of jumping to the first image contact");
+  cmd->add_flag("--force", a->force, "start over, discarding a checkpoint (PREFIX.checkpoint) of this or another run");
   cmd->add_option("--threads", a->threads, "OpenMP threads");
   cmd->add_option("-o,--output", a->prefix, "output prefix: PREFIX_phi<F>.agg per target and PREFIX.csv")->required();
   cmd->callback([a] {
@@ -97,40 +103,65 @@ void add_compress_command(CLI::App& app) {
 
     double t0 = 0, wall0 = 0;  // clock and wall time of the run a checkpoint continues
     int64_t step0 = 0;
-    const bool resume = f.agg.box.periodic;
+    // A cell written by an older dustagg's periodic checkpoint (PREFIX_checkpoint.agg) or any
+    // cell continues from its own state (not bit for bit); an open aggregate starts a run that
+    // checkpoints to PREFIX.checkpoint and resumes from it bit for bit.
+    const bool from_cell = f.agg.box.periodic;
+    const std::string ckpt = a->prefix + ".checkpoint";
+    const std::string log_path = a->prefix + ".csv", part = log_path + ".part";
+    if (a->force) remove_checkpoint(ckpt);
+    const nlohmann::json identity = {{"input", a->in}, {"input_xxh64", file_xxh64(a->in)}, {"targets", a->phi},
+                                     {"strain_rate_per_tc", a->rate}, {"damping_kn", a->damping}, {"dt_tc", a->dt},
+                                     {"log_every_tc", a->log_every}, {"hold_tc", a->hold}, {"no_fast_approach", a->no_fast}};
+    std::optional<Checkpoint> ck;
+    if (!from_cell) ck = find_checkpoint(ckpt, "compress", identity);
+    if (ck) {
+      const auto bytes = ck->run.value("log_bytes", uint64_t{0});
+      std::error_code ec;
+      if (!fs::exists(part, ec) || fs::file_size(part, ec) < bytes) {
+        fmt::print(stderr, "dustagg: warning: {}: shorter than its checkpoint {} expects; starting over\n", part, ckpt);
+        ck.reset();
+      } else {
+        fs::resize_file(part, bytes);  // rows after the checkpoint are written again
+      }
+    }
     Aggregate cell;
-    if (resume) {
+    if (from_cell) {
       t0 = f.properties.value("time_tc", 0.0);
       step0 = f.properties.value("step", int64_t{0});
       wall0 = f.properties.value("wall_s", 0.0);
       cell = std::move(f.agg);
-    } else {
+    } else if (!ck) {
       cell = make_initial_cell(f.agg, c.r1);
     }
-    const double phi_now = cell_filling_factor(n, cell.box.L, c.r1);
-    // A checkpoint continues the same run: the targets it has already passed were written then.
-    if (resume && f.properties.value("checkpoint", false))
-      std::erase_if(a->phi, [&](double p) { return p <= phi_now * (1 + 1e-12); });
-    if (a->phi.empty()) throw InputError("--phi", "every target lies below the checkpoint's filling factor");
-    for (double p : a->phi)
-      if (!(p > phi_now))
-        throw InputError("--phi", fmt::format("target {} is not above the input's filling factor {:.4g}", p, phi_now));
+    nlohmann::json params;
+    if (ck) {
+      params = ck->run.at("parameters");
+      wall0 = ck->run.value("wall_s", 0.0);
+    } else {
+      const double phi_now = cell_filling_factor(n, cell.box.L, c.r1);
+      // A checkpoint continues the same run: the targets it has already passed were written then.
+      if (from_cell && f.properties.value("checkpoint", false))
+        std::erase_if(a->phi, [&](double p) { return p <= phi_now * (1 + 1e-12); });
+      if (a->phi.empty()) throw InputError("--phi", "every target lies below the checkpoint's filling factor");
+      for (double p : a->phi)
+        if (!(p > phi_now))
+          throw InputError("--phi", fmt::format("target {} is not above the input's filling factor {:.4g}", p, phi_now));
+      params = {{"targets", a->phi}, {"strain_rate_per_tc", a->rate}, {"damping_kn", a->damping},
+                {"dt_tc", a->dt}, {"hold_tc", a->hold}, {"fast_approach", !from_cell && !a->no_fast},
+                {"L0_r1", cell.box.L / c.r1}, {"phi0", phi_now}, {"input", a->in}};
+    }
 
     CompressOptions opt;
     opt.targets = a->phi;
     opt.strain_rate = a->rate;
     opt.damping = a->damping;
     opt.dt = a->dt;
-    opt.fast_approach = !resume && !a->no_fast;
+    opt.fast_approach = !from_cell && !a->no_fast;
     opt.log_every = a->log_every;
     opt.hold_time = a->hold;
-    const nlohmann::json params = {{"targets", a->phi}, {"strain_rate_per_tc", a->rate}, {"damping_kn", a->damping},
-                                   {"dt_tc", a->dt}, {"hold_tc", a->hold}, {"fast_approach", opt.fast_approach},
-                                   {"L0_r1", cell.box.L / c.r1}, {"phi0", phi_now}, {"input", a->in}};
-    const std::string log_path = a->prefix + ".csv", part = log_path + ".part";
-    const std::string ckpt = a->prefix + "_checkpoint.agg";
-    if (resume) truncate_log(part, t0);
-    const bool fresh_log = !resume || !std::ifstream(part).good();
+    if (from_cell) truncate_log(part, t0);
+    const bool fresh_log = !(from_cell || ck) || !std::ifstream(part).good();
     std::ofstream log(part, fresh_log ? std::ios::trunc : std::ios::app);
     if (!log) throw InputError(part, "cannot open the log for writing");
     if (fresh_log) log << kCsvHeader << "\n";
@@ -160,15 +191,21 @@ void add_compress_command(CLI::App& app) {
       line.update(fmt::format("phi {:.4f} -> {}, L {:.2f} r1, t {:.4g} t_c, {} elapsed, ETA {}", p.phi, a->phi.back(),
                               p.L / c.r1, p.time, format_duration(wall), format_duration(eta)));
     };
-    cb.checkpoint = [&](const System& sys) {
-      if (!(a->checkpoint_min > 0)) return;
+    const std::atomic<bool>& stop = stop_on_signals();
+    cb.stop = [&] { return stop.load(); };
+    double t_stop = 0;
+    cb.checkpoint = [&](const System& sys, const CompressCursor& cur, bool stopping) {
       const auto now = std::chrono::steady_clock::now();
-      if (std::chrono::duration<double>(now - last_ckpt).count() < 60 * a->checkpoint_min) return;
+      if (!stopping && (!(a->checkpoint_min > 0) || std::chrono::duration<double>(now - last_ckpt).count() < 60 * a->checkpoint_min))
+        return;
       last_ckpt = now;
       log.flush();
-      AggregateFile out = cell_file(sys, cell_filling_factor(n, sys.box().L, c.r1));
-      out.properties["checkpoint"] = true;
-      write_aggregate_file(ckpt, out);
+      if (!log) throw InputError(part, "write failed (disk full?)");
+      const nlohmann::json run = {{"next", cur.next}, {"L_start", cur.L_start}, {"k", cur.k}, {"held", cur.held},
+                                  {"wall_s", wall0 + line.elapsed_s()}, {"log_bytes", fs::file_size(part)},
+                                  {"parameters", params}};
+      write_checkpoint(ckpt, "compress", identity, run, sys);
+      if (stopping) t_stop = sys.time();
     };
     double t_end = t0;
     cb.snapshot = [&](double phi, const System& sys) {
@@ -180,12 +217,29 @@ void add_compress_command(CLI::App& app) {
                               arakawa_coordination(phi), path), true);
       line.finish();
     };
-    const StepTimers timers = compress_cell(std::move(cell), ContactParams::from(c), opt, cb, t0, step0);
+    StepTimers timers;
+    bool interrupted = false;
+    if (ck) {
+      System& sys = ck->sys;
+      const CompressCursor cur{ck->run.at("next").get<std::size_t>(), ck->run.at("L_start").get<double>(),
+                               ck->run.at("k").get<int64_t>(), ck->run.at("held").get<int64_t>()};
+      fmt::print(stderr, "{}\n", resuming_message("the compression", ckpt, fmt::format("t = {:.6g} t_c (step {}, phi {:.4f})",
+                                  sys.time(), sys.step_count(), cell_filling_factor(n, sys.box().L, c.r1))));
+      t_end = sys.time();
+      timers = continue_compression(sys, opt, cb, cur, &interrupted);
+    } else {
+      timers = compress_cell(std::move(cell), ContactParams::from(c), opt, cb, t0, step0, &interrupted);
+    }
     line.finish();
     log.close();
-    if (!log) throw InputError(part, "write failed");
+    if (!log) throw InputError(part, "write failed (disk full?)");
+    if (interrupted) {
+      report_interrupted(fmt::format("t = {:.6g} t_c", t_stop));
+      std::exit(kInterruptedExit);
+    }
     if (std::rename(part.c_str(), log_path.c_str()) != 0) throw InputError(log_path, "cannot rename the finished log into place");
-    std::remove(ckpt.c_str());
+    remove_checkpoint(ckpt);
+    std::remove((a->prefix + "_checkpoint.agg").c_str());
     fmt::print("compress: {} monomers to phi {} in {:.4g} t_c ({}); log {}\n", n, fmt::join(a->phi, ","),
                t_end, format_duration(line.elapsed_s()), log_path);
     fmt::print(stderr, "{}\n", timing_breakdown(timers));

@@ -7,17 +7,19 @@
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
 #include "dustagg/cli/relax_run.hpp"
+#include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
 
 namespace dustagg::cli {
 
 void add_relax_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("relax", "relax an open aggregate under the damping force until its contacts settle");
-  struct Args { std::string in, out; RelaxArgs relax; int threads = 0; };
+  struct Args { std::string in, out; RelaxArgs relax; int threads = 0; bool force = false; };
   auto a = std::make_shared<Args>();
   cmd->add_option("input", a->in, "aggregate file (.agg)")->required();
   cmd->add_option("-o,--output", a->out, "output aggregate file (.agg)")->required();
   cmd->add_option("--threads", a->threads, "OpenMP threads");
+  cmd->add_flag("--force", a->force, "start over, discarding a checkpoint (OUTPUT.checkpoint) of this or another run");
   a->relax.add_to(*cmd);
   cmd->callback([a] {
     set_threads(a->threads);
@@ -25,7 +27,10 @@ void add_relax_command(CLI::App& app) {
     if (f.agg.box.periodic) throw InputError(a->in, "is a periodic cell; cut a sphere first (`dustagg sphere`)");
     const MaterialConstants c = derive_constants(f.material);
     const RelaxOptions ro = a->relax.resolve();
-    const RelaxReport r = run_relaxation(f.agg, c, ro, "relax");
+    const RelaxCheckpointing ckp{a->out + ".checkpoint",
+                                 {{"input", a->in}, {"input_xxh64", file_xxh64(a->in)}, {"relax", relax_options_json(ro)}},
+                                 1800, a->force};
+    const RelaxReport r = run_relaxation(f.agg, c, ro, "relax", &ckp);
     f.properties["relaxation"] = relax_report_json(r);
     add_provenance(f, "relax", relax_options_json(ro));
     write_aggregate_file(a->out, f);

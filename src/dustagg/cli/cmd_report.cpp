@@ -37,9 +37,10 @@ std::string quote(const std::string& s) {
 void add_report_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("report", "figures and index.html for a study directory");
   auto dir = std::make_shared<std::string>();
-  cmd->add_option("DIR", *dir, "study directory")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("DIR", *dir, "study directory")->required();
   cmd->callback([dir] {
     const fs::path d(*dir);
+    if (!fs::is_directory(d)) throw InputError(*dir, fs::exists(d) ? "is not a directory" : "no such directory");
     if (!fs::exists(d / "study.toml")) throw InputError(*dir, "is not a study directory (no study.toml)");
     const StudySpec spec = read_study_file((d / "study.toml").string());
     const CollectReport rep = collect_study(spec, *dir);

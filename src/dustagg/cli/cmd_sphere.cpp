@@ -8,6 +8,7 @@
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
 #include "dustagg/cli/relax_run.hpp"
+#include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
 
 namespace dustagg::cli {
@@ -19,7 +20,7 @@ void add_sphere_command(CLI::App& app) {
     double radius = 0, max_cells = kMaxRadiusInCells;
     uint64_t seed = 1;
     RelaxArgs relax;
-    bool no_relax = false;
+    bool no_relax = false, force = false;
     int threads = 0;
   };
   auto a = std::make_shared<Args>();
@@ -28,6 +29,7 @@ void add_sphere_command(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "random seed (the centre of the cut)")->capture_default_str();
   cmd->add_option("--max-radius-cells", a->max_cells, "largest radius allowed, in cell sides")->capture_default_str();
   cmd->add_flag("--no-relax", a->no_relax, "write the cut sphere without relaxing it");
+  cmd->add_flag("--force", a->force, "start over, discarding a checkpoint (OUTPUT.checkpoint) of this or another run");
   cmd->add_option("--threads", a->threads, "OpenMP threads");
   cmd->add_option("-o,--output", a->out, "output aggregate file (.agg)")->required();
   a->relax.add_to(*cmd);
@@ -70,7 +72,12 @@ void add_sphere_command(CLI::App& app) {
     if (!a->no_relax) {
       const RelaxOptions ro = a->relax.resolve();
       const AggregateStats before = compute_stats(out.agg, c.r1);
-      const RelaxReport r = run_relaxation(out.agg, c, ro, "sphere");
+      // Interrupted, the same command cuts the same sphere again (fast) and resumes its relaxation.
+      const RelaxCheckpointing ckp{a->out + ".checkpoint",
+                                   {{"cell", a->cell}, {"cell_xxh64", file_xxh64(a->cell)}, {"radius_r1", a->radius},
+                                    {"seed", a->seed}, {"max_radius_cells", a->max_cells}, {"relax", relax_options_json(ro)}},
+                                   1800, a->force};
+      const RelaxReport r = run_relaxation(out.agg, c, ro, "sphere", &ckp);
       const AggregateStats after = compute_stats(out.agg, c.r1);
       nlohmann::json rj = relax_report_json(r);
       rj["radius_outer_r1_before"] = before.radius_outer / c.r1;

@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <csignal>
 
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/material_file.hpp"
@@ -28,6 +29,21 @@ void require_finite(double x, const std::string& option) {
 void require_positive(double x, const std::string& option) {
   require_finite(x, option);
   if (!(x > 0)) throw InputError(option, "must be positive");
+}
+
+namespace {
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop.store(true); }
+}  // namespace
+
+const std::atomic<bool>& stop_on_signals() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  return g_stop;
+}
+
+void report_interrupted(const std::string& where) {
+  fmt::print(stderr, "\ninterrupted at {}: checkpoint written; rerun the same command to resume\n", where);
 }
 
 void set_threads(int threads) {

@@ -1,6 +1,7 @@
 #pragma once
 // Options shared by subcommands: the material choice, thread count, and number checks.
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <string>
 
 #include "dustagg/engine/timers.hpp"
@@ -19,6 +20,12 @@ struct MaterialChoice {
 void require_finite(double x, const std::string& option);
 void require_positive(double x, const std::string& option);
 void set_threads(int threads);
+// Turns SIGINT and SIGTERM into a request to stop: long runs poll it, write a checkpoint and exit
+// with kInterruptedExit; the same command run again resumes (collide, compress, sphere, relax).
+const std::atomic<bool>& stop_on_signals();
+inline constexpr int kInterruptedExit = 130;
+// "interrupted at ...: checkpoint written; rerun the same command to resume", on stderr.
+void report_interrupted(const std::string& where);
 // "time: neighbour 1.2 s (3%), contacts ..." : where a run's time went (issue 6's breakdown).
 std::string timing_breakdown(const StepTimers& t);
 

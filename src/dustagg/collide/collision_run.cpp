@@ -16,8 +16,8 @@
 #include "dustagg/collide/outcome.hpp"
 #include "dustagg/collide/phases.hpp"
 #include "dustagg/collide/two_body.hpp"
-#include "dustagg/engine/checkpoint.hpp"
 #include "dustagg/io/atomic_file.hpp"
+#include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/manifest.hpp"
 #include "dustagg/io/vtk.hpp"
@@ -28,7 +28,6 @@ namespace dustagg {
 
 namespace {
 
-constexpr const char* kCheckpointMagic = "DUSTAGG-COLLISION-CHECKPOINT-1\n";
 constexpr double kSeparatedFor = 1e3;  // t_c without mutual contact before an early stop (A2)
 
 // Time-series columns, code units in memory; converted to SI when written.
@@ -70,23 +69,9 @@ PhaseTracker tracker_from(const nlohmann::json& j) {
   return p;
 }
 
-template <class T>
-void put_vec(std::ostream& o, const std::vector<T>& v) {
-  const uint64_t n = v.size();
-  o.write(reinterpret_cast<const char*>(&n), 8);
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-}
-template <class T>
-void get_vec(std::istream& i, std::vector<T>& v) {
-  uint64_t n = 0;
-  if (!i.read(reinterpret_cast<char*>(&n), 8) || n > (1ull << 32)) throw std::runtime_error("truncated checkpoint");
-  v.resize(n);
-  if (!i.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T))))
-    throw std::runtime_error("truncated checkpoint");
-}
-
+// The run's own fields and arrays beside the engine state in its checkpoint (io/checkpoint_file.hpp).
 void write_checkpoint(const std::string& path, const nlohmann::json& identity, const RunState& st, const System& sys) {
-  nlohmann::json j = {{"identity", identity},      {"t_end", st.t_end},
+  nlohmann::json j = {{"t_end", st.t_end},
                       {"t_footnote", st.t_footnote}, {"n_steps", st.n_steps},
                       {"sample_every", st.sample_every}, {"K_ini", st.K_ini},
                       {"U0", st.U0},                {"E0", st.E0},
@@ -97,43 +82,35 @@ void write_checkpoint(const std::string& path, const nlohmann::json& identity, c
   nlohmann::json snaps = nlohmann::json::array();
   for (const auto& e : st.snapshots) snaps.push_back({e.time_s, e.file});
   j["snapshots"] = snaps;
-  const std::string header = j.dump();
-  write_atomically(path, [&](std::ostream& o) {
-    o << kCheckpointMagic;
-    const uint64_t len = header.size();
-    o.write(reinterpret_cast<const char*>(&len), 8);
-    o << header;
-    write_state(o, sys);
-    put_vec(o, st.x0); put_vec(o, st.at_contact); put_vec(o, st.at_mc); put_vec(o, st.at_K);
-  }, true);
+  dustagg::write_checkpoint(path, "collide", identity, j, sys,
+                            {{"x0", "<f8", st.x0.size(), 3, st.x0.data()},
+                             {"at_contact", "<f8", st.at_contact.size(), 5, st.at_contact.data()},
+                             {"at_mc", "<f8", st.at_mc.size(), 5, st.at_mc.data()},
+                             {"at_K", "<f8", st.at_K.size(), 5, st.at_K.data()}});
 }
 
-bool read_checkpoint(const std::string& path, nlohmann::json& identity, RunState& st, System& sys) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return false;
-  std::string magic(std::strlen(kCheckpointMagic), '\0');
-  if (!in.read(magic.data(), static_cast<std::streamsize>(magic.size())) || magic != kCheckpointMagic)
-    throw InputError(path, "not a collision checkpoint");
-  uint64_t len = 0;
-  in.read(reinterpret_cast<char*>(&len), 8);
-  std::string header(len, '\0');
-  if (!in.read(header.data(), static_cast<std::streamsize>(len))) throw InputError(path, "truncated checkpoint");
-  const auto j = nlohmann::json::parse(header);
-  identity = j.at("identity");
-  st.t_end = j.at("t_end"); st.t_footnote = j.at("t_footnote"); st.n_steps = j.at("n_steps");
-  st.sample_every = j.at("sample_every"); st.K_ini = j.at("K_ini"); st.U0 = j.at("U0"); st.E0 = j.at("E0");
-  st.rows = j.at("rows").get<std::vector<std::array<double, NCOL>>>();
-  st.tracker = tracker_from(j.at("tracker"));
-  st.footnote_done = j.at("footnote_done"); st.f_gro_footnote = j.at("f_gro_footnote");
-  st.n_largest_footnote = j.at("n_largest_footnote"); st.t_last_between = j.at("t_last_between");
-  st.wall_s = j.at("wall_s");
-  for (const auto& e : j.at("snapshots")) st.snapshots.push_back({e[0].get<double>(), e[1].get<std::string>()});
-  try {
-    sys = read_state(in);
-  } catch (const std::exception& e) {
-    throw InputError(path, e.what());
-  }
-  get_vec(in, st.x0); get_vec(in, st.at_contact); get_vec(in, st.at_mc); get_vec(in, st.at_K);
+bool read_checkpoint(const std::string& path, const nlohmann::json& identity, RunState& st, System& sys) {
+  const auto ck = find_checkpoint(path, "collide", identity, [&](const RecordReader& r) {
+    const std::size_t n = r.header()["engine"]["monomers"].get<std::size_t>();
+    r.read("x0", "<f8", n, 3, st.x0);
+    for (auto [name, v] : {std::pair{"at_contact", &st.at_contact}, {"at_mc", &st.at_mc}, {"at_K", &st.at_K}})
+      r.read(name, "<f8", r.rows(name) == 0 ? 0 : n, 5, *v);  // empty until the phase is reached
+    try {
+      const auto& j = r.header()["run"];
+      st.t_end = j.at("t_end"); st.t_footnote = j.at("t_footnote"); st.n_steps = j.at("n_steps");
+      st.sample_every = j.at("sample_every"); st.K_ini = j.at("K_ini"); st.U0 = j.at("U0"); st.E0 = j.at("E0");
+      st.rows = j.at("rows").get<std::vector<std::array<double, NCOL>>>();
+      st.tracker = tracker_from(j.at("tracker"));
+      st.footnote_done = j.at("footnote_done"); st.f_gro_footnote = j.at("f_gro_footnote");
+      st.n_largest_footnote = j.at("n_largest_footnote"); st.t_last_between = j.at("t_last_between");
+      st.wall_s = j.at("wall_s");
+      for (const auto& e : j.at("snapshots")) st.snapshots.push_back({e[0].get<double>(), e[1].get<std::string>()});
+    } catch (const nlohmann::json::exception& e) {
+      r.fail(std::string("run fields: ") + e.what());
+    }
+  });
+  if (!ck) return false;
+  sys = std::move(ck->sys);
   return true;
 }
 
@@ -230,12 +207,11 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     R_agg += mc.r1;
   }
 
-  nlohmann::json old_identity;
-  const bool resumed = fs::exists(ckpt) && read_checkpoint(ckpt, old_identity, st, sys);
+  const bool resumed = read_checkpoint(ckpt, identity, st, sys);
   if (resumed) {
-    if (old_identity != identity)
-      throw InputError(dir, "holds a checkpoint of a different run (other inputs or options); use --force to start over");
-    if (cfg.progress) fmt::print(stderr, "resuming at t = {:.4g} us (step {})\n", sys.time() * mc.t_c_s * 1e6, sys.step_count());
+    if (cfg.progress)
+      fmt::print(stderr, "{}\n", resuming_message("the collision", ckpt, fmt::format("t = {:.4g} us (step {})",
+                                                                                   sys.time() * mc.t_c_s * 1e6, sys.step_count())));
   } else {
     // Independent random orientations of the two bodies (PHYSICS.md 7, A8), from the run seed.
     Rng rng(cfg.seed);

@@ -1,12 +1,13 @@
 #include "dustagg/io/aggregate_file.hpp"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <ctime>
-#include <fstream>
+#include <limits>
 
-#include "dustagg/io/atomic_file.hpp"
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/manifest.hpp"
 
@@ -14,12 +15,9 @@ namespace dustagg {
 
 namespace {
 
-struct ArraySpec {
-  std::string name, dtype;
-  std::size_t rows, cols, elem;
-  const void* data;
-  void* out;
-};
+static_assert(sizeof(ContactState) == 10 * sizeof(double));
+static_assert(sizeof(ChannelEnergy) == 5 * sizeof(double));
+static_assert(sizeof(Vec3) == 3 * sizeof(double));
 
 std::string utc_now() {
   const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
@@ -28,31 +26,43 @@ std::string utc_now() {
   return buf;
 }
 
-// The array table, in file order. Vec3 and ChannelEnergy are plain structs of doubles.
-std::vector<ArraySpec> arrays_of(const Aggregate& a, Aggregate* out) {
-  const std::size_t n = a.particles.size(), nc = a.contacts.size();
-  auto V = [&](const char* name, const std::vector<Vec3>& src, std::vector<Vec3>* dst) {
-    return ArraySpec{name, "<f8", n, 3, 8, src.data(), dst ? dst->data() : nullptr};
-  };
-  std::vector<ArraySpec> s;
-  s.push_back(V("x", a.particles.x, out ? &out->particles.x : nullptr));
-  s.push_back(V("v", a.particles.v, out ? &out->particles.v : nullptr));
-  s.push_back(V("omega", a.particles.omega, out ? &out->particles.omega : nullptr));
-  s.push_back(V("force", a.particles.force, out ? &out->particles.force : nullptr));
-  s.push_back(V("torque", a.particles.torque, out ? &out->particles.torque : nullptr));
-  s.push_back({"id", "<i4", n, 1, 4, a.particles.id.data(), out ? out->particles.id.data() : nullptr});
-  s.push_back({"body", "|u1", n, 1, 1, a.particles.body.data(), out ? out->particles.body.data() : nullptr});
-  s.push_back({"contact_pair", "<i4", nc, 2, 4, a.contacts.pair.data(), out ? out->contacts.pair.data() : nullptr});
-  // ContactState is {n1, n2, nc_prev, phi}: 10 doubles per contact.
-  s.push_back({"contact_state", "<f8", nc, 10, 8, a.contacts.state.data(), out ? out->contacts.state.data() : nullptr});
-  s.push_back({"contact_shift", "<i4", nc, 3, 4, a.contacts.shift.data(), out ? out->contacts.shift.data() : nullptr});
-  s.push_back({"contact_dissipated", "<f8", nc, 5, 8, a.contacts.dissipated.data(),
-               out ? out->contacts.dissipated.data() : nullptr});
-  return s;
+template <class T>
+bool all_finite(const std::vector<T>& v) {
+  const auto* d = reinterpret_cast<const double*>(v.data());
+  const std::size_t m = v.size() * sizeof(T) / sizeof(double);
+  for (std::size_t k = 0; k < m; ++k)
+    if (!std::isfinite(d[k])) return false;
+  return true;
 }
-static_assert(sizeof(ContactState) == 10 * sizeof(double));
-static_assert(sizeof(ChannelEnergy) == 5 * sizeof(double));
-static_assert(sizeof(Vec3) == 3 * sizeof(double));
+
+Material read_material(const RecordReader& r, const nlohmann::json& m) {
+  Material mat;
+  const auto& name = r.field(m, "name", "material");
+  if (!name.is_string()) r.fail("material name is not a string");
+  mat.name = name.get<std::string>();
+  auto positive = [&](const char* key) {
+    const double v = r.number(m, key, "material");
+    if (!(v > 0) || !std::isfinite(v)) r.fail(fmt::format("material {} = {} must be positive", key, v));
+    return v;
+  };
+  mat.r1_m = positive("r1_m");
+  mat.rho_kg_m3 = positive("rho_kg_m3");
+  mat.gamma_J_m2 = positive("gamma_J_m2");
+  mat.young_Pa = positive("young_Pa");
+  mat.xi_crit_m = positive("xi_crit_m");
+  mat.poisson = r.number(m, "poisson", "material");
+  if (!(mat.poisson > -1 && mat.poisson < 0.5)) r.fail(fmt::format("material poisson = {} outside (-1, 0.5)", mat.poisson));
+  const auto& tw = r.field(m, "twist_stiffness", "material");
+  const std::string t = tw.is_string() ? tw.get<std::string>() : tw.dump();
+  if (t == "two_body") mat.twist = TwistStiffness::TwoBody;
+  else if (t == "material_shear") mat.twist = TwistStiffness::MaterialShear;
+  else if (t == "seizinger") mat.twist = TwistStiffness::Seizinger;
+  else r.fail("material twist_stiffness '" + t + "' is unknown (two_body, material_shear, seizinger)");
+  const MaterialConstants c = derive_constants(mat);
+  for (double v : {c.t_c_s, c.delta_c_m, c.F_c_N, c.r1, c.k_s, c.k_r, c.k_t, c.xi_s_crit, c.xi_crit, c.phi_crit, c.I1})
+    if (!(v > 0) || !std::isfinite(v)) r.fail("material gives non-finite or non-positive derived constants");
+  return mat;
+}
 
 }  // namespace
 
@@ -61,107 +71,111 @@ void add_provenance(AggregateFile& f, const std::string& step, const nlohmann::j
                           {"code", code_json()}, {"utc", utc_now()}});
 }
 
+std::vector<ArrayOut> particle_contact_arrays(const Particles& p, const ContactTable& c) {
+  const std::size_t n = p.size(), nc = c.size();
+  return {{"x", "<f8", n, 3, p.x.data()},
+          {"v", "<f8", n, 3, p.v.data()},
+          {"omega", "<f8", n, 3, p.omega.data()},
+          {"force", "<f8", n, 3, p.force.data()},
+          {"torque", "<f8", n, 3, p.torque.data()},
+          {"id", "<i4", n, 1, p.id.data()},
+          {"body", "|u1", n, 1, p.body.data()},
+          {"contact_pair", "<i4", nc, 2, c.pair.data()},
+          // ContactState is {n1, n2, nc_prev, phi}: 10 doubles per contact.
+          {"contact_state", "<f8", nc, 10, c.state.data()},
+          {"contact_shift", "<i4", nc, 3, c.shift.data()},
+          {"contact_dissipated", "<f8", nc, 5, c.dissipated.data()}};
+}
+
+void read_particle_contact_arrays(const RecordReader& r, std::size_t n, std::size_t nc, const Box& box, Particles& p,
+                                  ContactTable& c) {
+  r.read("x", "<f8", n, 3, p.x);
+  r.read("v", "<f8", n, 3, p.v);
+  r.read("omega", "<f8", n, 3, p.omega);
+  r.read("force", "<f8", n, 3, p.force);
+  r.read("torque", "<f8", n, 3, p.torque);
+  r.read("id", "<i4", n, 1, p.id);
+  r.read("body", "|u1", n, 1, p.body);
+  r.read("contact_pair", "<i4", nc, 2, c.pair);
+  r.read("contact_state", "<f8", nc, 10, c.state);
+  r.read("contact_shift", "<i4", nc, 3, c.shift);
+  r.read("contact_dissipated", "<f8", nc, 5, c.dissipated);
+  for (const char* name : {"x", "v", "omega", "force", "torque"}) {
+    const auto& v = name[0] == 'x' ? p.x : name[0] == 'v' ? p.v : name[0] == 'o' ? p.omega : name[0] == 'f' ? p.force : p.torque;
+    if (!all_finite(v)) r.fail(std::string("array '") + name + "' holds a non-finite value");
+  }
+  if (box.periodic)
+    for (std::size_t i = 0; i < n; ++i)
+      for (int k = 0; k < 3; ++k)
+        if (p.x[i][k] < -box.L || p.x[i][k] > 2 * box.L)
+          r.fail(fmt::format("monomer {} lies far outside the periodic cell [0, {})", i, box.L));
+  if (!all_finite(c.state)) r.fail("array 'contact_state' holds a non-finite value");
+  if (!all_finite(c.dissipated)) r.fail("array 'contact_dissipated' holds a non-finite value");
+  std::vector<std::pair<int32_t, int32_t>> keys;
+  keys.reserve(nc);
+  for (std::size_t k = 0; k < nc; ++k) {
+    const auto& pr = c.pair[k];
+    if (pr[0] < 0 || pr[1] < 0 || static_cast<std::size_t>(pr[0]) >= n || static_cast<std::size_t>(pr[1]) >= n)
+      r.fail(fmt::format("contact {} refers to a monomer that does not exist ({}, {})", k, pr[0], pr[1]));
+    if (pr[0] == pr[1]) r.fail(fmt::format("contact {} joins monomer {} to itself", k, pr[0]));
+    if (!box.periodic && (c.shift[k][0] != 0 || c.shift[k][1] != 0 || c.shift[k][2] != 0))
+      r.fail(fmt::format("contact {} has a periodic image shift in an open box", k));
+    keys.push_back(pair_order_key(pr));
+  }
+  std::sort(keys.begin(), keys.end());
+  const auto dup = std::adjacent_find(keys.begin(), keys.end());
+  if (dup != keys.end()) r.fail(fmt::format("monomers {} and {} are in contact twice", dup->first, dup->second));
+}
+
+std::size_t read_count(const RecordReader& r, const nlohmann::json& obj, const std::string& key) {
+  return static_cast<std::size_t>(r.integer(obj, key, 0, std::numeric_limits<int32_t>::max()));
+}
+
+Box read_box(const RecordReader& r, const nlohmann::json& j) {
+  Box b;
+  const auto& per = r.field(j, "periodic", "box");
+  if (!per.is_boolean()) r.fail("box periodic is not true or false");
+  b.periodic = per.get<bool>();
+  b.L = r.number(j, "L", "box");
+  b.Ldot = r.number(j, "Ldot", "box");
+  if (b.periodic && !(b.L > 0)) r.fail("periodic cell with a non-positive side");
+  if (!(b.L >= 0)) r.fail("box side is negative");
+  return b;
+}
+
+nlohmann::json box_json(const Box& b) { return {{"periodic", b.periodic}, {"L", b.L}, {"Ldot", b.Ldot}}; }
+
 void write_aggregate_file(const std::string& path, const AggregateFile& f) {
   const MaterialConstants c = derive_constants(f.material);
-  const auto arrays = arrays_of(f.agg, nullptr);
-  nlohmann::json table = nlohmann::json::array();
-  std::size_t offset = 0;
-  for (const auto& a : arrays) {
-    table.push_back({{"name", a.name}, {"dtype", a.dtype}, {"shape", {a.rows, a.cols}}, {"offset", offset}});
-    offset += a.rows * a.cols * a.elem;
-  }
-  nlohmann::json h = {{"format", "dustagg-aggregate"},
-                      {"format_version", kAggregateFormatVersion},
-                      {"kind", f.kind},
+  nlohmann::json h = {{"kind", f.kind},
                       {"monomers", f.agg.size()},
                       {"contacts", f.agg.contacts.size()},
-                      {"box", {{"periodic", f.agg.box.periodic}, {"L", f.agg.box.L}, {"Ldot", f.agg.box.Ldot}}},
+                      {"box", box_json(f.agg.box)},
                       {"units", {{"length_m", c.delta_c_m}, {"time_s", c.t_c_s}, {"mass_kg", c.m1_kg},
                                  {"energy_J", c.E_unit_J}, {"note", "code units: F_c = delta_c = m1 = t_c = 1"}}},
                       {"material", material_json(f.material)},
                       {"properties", f.properties},
                       {"provenance", f.provenance},
-                      {"code", code_json()},
-                      {"arrays", table},
-                      {"data_bytes", offset}};
-  const std::string header = h.dump();
-  write_atomically(path, [&](std::ostream& o) {
-    o << kAggregateMagic;
-    const uint64_t len = header.size();
-    o.write(reinterpret_cast<const char*>(&len), 8);
-    o << header;
-    for (const auto& a : arrays)
-      o.write(static_cast<const char*>(a.data), static_cast<std::streamsize>(a.rows * a.cols * a.elem));
-  }, true);
+                      {"code", code_json()}};
+  write_record(path, kAggregateRecord, std::move(h), particle_contact_arrays(f.agg.particles, f.agg.contacts));
 }
 
 AggregateFile read_aggregate_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "cannot open (missing file?)");
-  const std::size_t mlen = std::strlen(kAggregateMagic);
-  std::string magic(mlen, '\0');
-  if (!in.read(magic.data(), static_cast<std::streamsize>(mlen)) || magic != kAggregateMagic)
-    throw InputError(path, "not a dustagg aggregate file (bad magic)");
-  uint64_t len = 0;
-  if (!in.read(reinterpret_cast<char*>(&len), 8) || len > (1u << 30)) throw InputError(path, "truncated header");
-  std::string header(len, '\0');
-  if (!in.read(header.data(), static_cast<std::streamsize>(len))) throw InputError(path, "truncated header");
-  nlohmann::json h;
-  try {
-    h = nlohmann::json::parse(header);
-  } catch (const std::exception&) {
-    throw InputError(path, "corrupt header (not JSON)");
-  }
+  const RecordReader r(path, kAggregateRecord);
+  const auto& h = r.header();
   AggregateFile f;
-  try {
-    const int version = h.at("format_version").get<int>();
-    if (version > kAggregateFormatVersion)
-      throw InputError(path, "format version " + std::to_string(version) + " is newer than this program supports (" +
-                                 std::to_string(kAggregateFormatVersion) + "); upgrade dustagg");
-    f.kind = h.at("kind").get<std::string>();
-    const auto& m = h.at("material");
-    f.material.name = m.at("name").get<std::string>();
-    f.material.r1_m = m.at("r1_m").get<double>();
-    f.material.rho_kg_m3 = m.at("rho_kg_m3").get<double>();
-    f.material.gamma_J_m2 = m.at("gamma_J_m2").get<double>();
-    f.material.poisson = m.at("poisson").get<double>();
-    f.material.young_Pa = m.at("young_Pa").get<double>();
-    f.material.xi_crit_m = m.at("xi_crit_m").get<double>();
-    const std::string tw = m.at("twist_stiffness").get<std::string>();
-    f.material.twist = tw == "material_shear" ? TwistStiffness::MaterialShear
-                       : tw == "seizinger"    ? TwistStiffness::Seizinger
-                                              : TwistStiffness::TwoBody;
-    f.agg.box.periodic = h.at("box").at("periodic").get<bool>();
-    f.agg.box.L = h.at("box").at("L").get<double>();
-    f.agg.box.Ldot = h.at("box").at("Ldot").get<double>();
-    f.provenance = h.value("provenance", nlohmann::json::array());
-    f.properties = h.value("properties", nlohmann::json::object());
-    const std::size_t n = h.at("monomers").get<std::size_t>(), nc = h.at("contacts").get<std::size_t>();
-    f.agg.particles.resize(n);
-    f.agg.contacts.pair.resize(nc); f.agg.contacts.state.resize(nc); f.agg.contacts.shift.resize(nc);
-    f.agg.contacts.dissipated.resize(nc);
-  } catch (const InputError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw InputError(path, std::string("header lacks a required field: ") + e.what());
-  }
-  for (const auto& a : arrays_of(f.agg, &f.agg)) {
-    const std::size_t bytes = a.rows * a.cols * a.elem;
-    if (!in.read(static_cast<char*>(a.out), static_cast<std::streamsize>(bytes)))
-      throw InputError(path, "truncated in array '" + a.name + "'");
-  }
-  const std::size_t n = f.agg.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3& x = f.agg.particles.x[i];
-    if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z))
-      throw InputError(path, "monomer " + std::to_string(i) + " has a non-finite position");
-    if (!std::isfinite(norm2(f.agg.particles.v[i])) || !std::isfinite(norm2(f.agg.particles.omega[i])))
-      throw InputError(path, "monomer " + std::to_string(i) + " has a non-finite velocity or spin");
-  }
-  for (const auto& p : f.agg.contacts.pair)
-    if (p[0] < 0 || p[1] < 0 || static_cast<std::size_t>(p[0]) >= n || static_cast<std::size_t>(p[1]) >= n || p[0] == p[1])
-      throw InputError(path, "a contact refers to a monomer that does not exist");
-  if (f.agg.box.periodic && !(f.agg.box.L > 0)) throw InputError(path, "periodic cell with a non-positive side");
+  const auto& kind = r.field(h, "kind");
+  f.kind = kind.is_string() ? kind.get<std::string>() : kind.dump();
+  if (f.kind != "aggregate" && f.kind != "periodic_cell") r.fail("kind '" + f.kind + "' is unknown (aggregate, periodic_cell)");
+  f.material = read_material(r, r.field(h, "material"));
+  f.agg.box = read_box(r, r.field(h, "box"));
+  if (f.agg.box.periodic != (f.kind == "periodic_cell"))
+    r.fail("kind '" + f.kind + "' does not match the box (periodic " + (f.agg.box.periodic ? "true" : "false") + ")");
+  f.provenance = h.value("provenance", nlohmann::json::array());
+  f.properties = h.value("properties", nlohmann::json::object());
+  if (!f.provenance.is_array() || !f.properties.is_object()) r.fail("provenance is not a list or properties not an object");
+  const std::size_t n = read_count(r, h, "monomers"), nc = read_count(r, h, "contacts");
+  read_particle_contact_arrays(r, n, nc, f.agg.box, f.agg.particles, f.agg.contacts);
   return f;
 }
 

@@ -2,11 +2,76 @@
 
 #include <fmt/format.h>
 
+#include <cstring>
 #include <ostream>
 
 #include "dustagg/io/atomic_file.hpp"
 
 namespace dustagg {
+
+namespace {
+
+// VTK's inline binary: base64 of a UInt32 byte count followed by the raw little-endian values.
+std::string base64(const std::string& bytes) {
+  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t k = std::min<std::size_t>(3, bytes.size() - i);
+    uint32_t w = 0;
+    for (std::size_t j = 0; j < 3; ++j) w = (w << 8) | (j < k ? static_cast<unsigned char>(bytes[i + j]) : 0u);
+    for (std::size_t j = 0; j < 4; ++j) out += j <= k ? kAlphabet[(w >> (18 - 6 * j)) & 63] : '=';
+  }
+  return out;
+}
+
+class VtpArrays {
+ public:
+  VtpArrays(std::ostream& o, VtkEncoding e) : o_(o), binary_(e == VtkEncoding::Base64) {}
+
+  // values: rows x comps; `digits` only for ascii (binary keeps every bit).
+  void f64(const char* name, int comps, const std::vector<double>& values, int digits = 6) {
+    open("Float64", name, comps);
+    if (binary_) return blob(values.data(), values.size() * sizeof(double));
+    for (std::size_t i = 0; i < values.size(); ++i)
+      o_ << fmt::format("{:.{}e}", values[i], digits) << ((i + 1) % comps == 0 ? '\n' : ' ');
+    o_ << "</DataArray>\n";
+  }
+  template <class T>
+  void ints(const char* type, const char* name, const std::vector<T>& values) {
+    open(type, name, 1);
+    if (binary_) return blob(values.data(), values.size() * sizeof(T));
+    for (T v : values) o_ << static_cast<int64_t>(v) << '\n';
+    o_ << "</DataArray>\n";
+  }
+
+ private:
+  void open(const char* type, const char* name, int comps) {
+    o_ << "<DataArray type=\"" << type << "\"";
+    if (*name) o_ << " Name=\"" << name << "\"";
+    if (comps > 1) o_ << " NumberOfComponents=\"" << comps << "\"";
+    o_ << " format=\"" << (binary_ ? "binary" : "ascii") << "\">\n";
+  }
+  void blob(const void* data, std::size_t bytes) {
+    std::string raw(4 + bytes, '\0');
+    const auto count = static_cast<uint32_t>(bytes);
+    std::memcpy(raw.data(), &count, 4);
+    if (bytes) std::memcpy(raw.data() + 4, data, bytes);
+    o_ << base64(raw) << "\n</DataArray>\n";
+  }
+  std::ostream& o_;
+  bool binary_;
+};
+
+template <class F>
+std::vector<double> flat(const std::vector<Vec3>& v, F&& unit) {
+  std::vector<double> out;
+  out.reserve(3 * v.size());
+  for (const Vec3& a : v) { out.push_back(unit(a.x)); out.push_back(unit(a.y)); out.push_back(unit(a.z)); }
+  return out;
+}
+
+}  // namespace
 
 std::vector<double> coordination_numbers(const Aggregate& agg) {
   std::vector<double> z(agg.size(), 0.0);
@@ -15,42 +80,34 @@ std::vector<double> coordination_numbers(const Aggregate& agg) {
 }
 
 void write_vtp(const std::string& path, const Aggregate& agg, const MaterialConstants& c,
-               const std::vector<ScalarArray>& extra) {
+               const std::vector<ScalarArray>& extra, VtkEncoding encoding) {
   const std::size_t n = agg.size();
   const auto z = coordination_numbers(agg);
   std::size_t ncomp = 0;
   const auto comp = component_labels(n, agg.contacts, &ncomp);
+  std::vector<int32_t> type(agg.particles.body.begin(), agg.particles.body.end()), zi(z.begin(), z.end()),
+      comp_i(comp.begin(), comp.end());
+  std::vector<int64_t> connectivity(n), offsets(n);
+  for (std::size_t i = 0; i < n; ++i) { connectivity[i] = static_cast<int64_t>(i); offsets[i] = static_cast<int64_t>(i + 1); }
   write_atomically(path, [&](std::ostream& o) {
+    VtpArrays a(o, encoding);
     o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n";
     o << fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n", n, n);
-    o << "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    for (const Vec3& x : agg.particles.x) o << fmt::format("{:.10e} {:.10e} {:.10e}\n", x.x * c.delta_c_m, x.y * c.delta_c_m, x.z * c.delta_c_m);
-    o << "</DataArray>\n</Points>\n<PointData>\n";
-    o << "<DataArray type=\"Int32\" Name=\"id\" format=\"ascii\">\n";
-    for (int32_t id : agg.particles.id) o << id << '\n';
-    o << "</DataArray>\n<DataArray type=\"Float64\" Name=\"radius\" format=\"ascii\">\n";
-    for (std::size_t i = 0; i < n; ++i) o << fmt::format("{:.6e}\n", c.r1 * c.delta_c_m);
-    o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"type\" format=\"ascii\">\n";
-    for (uint8_t b : agg.particles.body) o << static_cast<int>(b) << '\n';
-    o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"aggregate_id\" format=\"ascii\">\n";
-    for (std::size_t l : comp) o << l << '\n';
-    o << "</DataArray>\n<DataArray type=\"Int32\" Name=\"coordination\" format=\"ascii\">\n";
-    for (double v : z) o << static_cast<int>(v) << '\n';
-    o << "</DataArray>\n<DataArray type=\"Float64\" Name=\"v\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    for (const Vec3& v : agg.particles.v) o << fmt::format("{:.6e} {:.6e} {:.6e}\n", v.x * c.v_unit_m_s, v.y * c.v_unit_m_s, v.z * c.v_unit_m_s);
-    o << "</DataArray>\n<DataArray type=\"Float64\" Name=\"omega\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-    for (const Vec3& w : agg.particles.omega) o << fmt::format("{:.6e} {:.6e} {:.6e}\n", w.x / c.t_c_s, w.y / c.t_c_s, w.z / c.t_c_s);
-    o << "</DataArray>\n";
-    for (const ScalarArray& a : extra) {
-      o << "<DataArray type=\"Float64\" Name=\"" << a.name << "\" format=\"ascii\">\n";
-      for (double v : a.values) o << fmt::format("{:.6e}\n", v);
-      o << "</DataArray>\n";
-    }
-    o << "</PointData>\n<Verts>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-    for (std::size_t i = 0; i < n; ++i) o << i << '\n';
-    o << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-    for (std::size_t i = 0; i < n; ++i) o << i + 1 << '\n';
-    o << "</DataArray>\n</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+    o << "<Points>\n";
+    a.f64("", 3, flat(agg.particles.x, [&](double x) { return x * c.delta_c_m; }), 10);
+    o << "</Points>\n<PointData>\n";
+    a.ints("Int32", "id", agg.particles.id);
+    a.f64("radius", 1, std::vector<double>(n, c.r1 * c.delta_c_m));
+    a.ints("Int32", "type", type);
+    a.ints("Int32", "aggregate_id", comp_i);
+    a.ints("Int32", "coordination", zi);
+    a.f64("v", 3, flat(agg.particles.v, [&](double v) { return v * c.v_unit_m_s; }));
+    a.f64("omega", 3, flat(agg.particles.omega, [&](double w) { return w / c.t_c_s; }));
+    for (const ScalarArray& e : extra) a.f64(e.name.c_str(), 1, e.values);
+    o << "</PointData>\n<Verts>\n";
+    a.ints("Int64", "connectivity", connectivity);
+    a.ints("Int64", "offsets", offsets);
+    o << "</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n";
   });
 }
 

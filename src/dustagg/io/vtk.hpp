@@ -1,6 +1,7 @@
 #pragma once
-// VTK XML PolyData snapshots (.vtp, vertices only, ascii arrays) and the .pvd index that OVITO and
-// ParaView open. Array names follow OVITO's automatic mapping (id, radius, v, omega, type).
+// VTK XML PolyData snapshots (.vtp, vertices only; ascii arrays, or inline base64 binary ones,
+// about 3x smaller and exact) and the .pvd index that OVITO and ParaView open. Array names follow
+// OVITO's automatic mapping (id, radius, v, omega, type).
 #include <string>
 #include <vector>
 
@@ -14,9 +15,11 @@ struct ScalarArray {
   std::vector<double> values;  // one per monomer
 };
 
+enum class VtkEncoding { Ascii, Base64 };
+
 // Positions in metres; adds per-monomer coordination and aggregate (body / component) id.
 void write_vtp(const std::string& path, const Aggregate& agg, const MaterialConstants& c,
-               const std::vector<ScalarArray>& extra = {});
+               const std::vector<ScalarArray>& extra = {}, VtkEncoding encoding = VtkEncoding::Ascii);
 
 struct PvdEntry { double time_s; std::string file; };
 void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries);
