@@ -13,33 +13,25 @@ raw = open(sys.argv[1], "rb").read(); n = struct.unpack_from("<Q", raw, 18)[0]
 print(hashlib.sha256(raw[26 + n:]).hexdigest())
 PY
 }
-# interrupt FILE_TO_WAIT_FOR CMD...: starts CMD, sends SIGTERM once FILE exists (or after 20 s),
-# expects exit 130 and a checkpoint.
+# interrupt CONDITION CMD...: starts CMD (output in $w/int.log), sends SIGTERM once the shell
+# condition holds (polled), expects exit 130.
 interrupt() {
-  local wait_for=$1; shift
-  "$@" >"$w/int.out" 2>"$w/int.err" & local pid=$!
-  for _ in $(seq 200); do [[ -e $wait_for ]] && break; kill -0 $pid 2>/dev/null || break; sleep 0.1; done
+  local cond=$1; shift
+  "$@" >"$w/int.log" 2>&1 & local pid=$!
+  for _ in $(seq 300); do eval "$cond" && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done
   sleep 0.$((RANDOM % 5))
   kill -TERM $pid 2>/dev/null; wait $pid; local rc=$?
-  [[ $rc -eq 130 ]] || note "interrupted '$*' exited $rc, not 130: $(tail -2 "$w/int.err")"
+  [[ $rc -eq 130 ]] || note "interrupted '$*' exited $rc, not 130: $(tail -2 "$w/int.log")"
 }
 
 "$bin" bcca --monomers 256 --seed 5 -o "$w/b.agg" >/dev/null || { echo "FAIL: bcca"; exit 1; }
-compress=(compress "$w/b.agg" --phi 0.25,0.3 --strain-rate 1e-3 --log-every 20 --threads 2)
+compress=(compress "$w/b.agg" --phi 0.25,0.3 --strain-rate 2e-4 --log-every 20 --threads 2)
 "$bin" "${compress[@]}" -o "$w/full" >/dev/null 2>&1 || { echo "FAIL: compress"; exit 1; }
-for k in 1 2; do
-  interrupt "$w/cut.csv.part" "$bin" "${compress[@]}" -o "$w/cut"
-  [[ -f $w/cut.checkpoint ]] || note "no checkpoint after SIGTERM ($k)"
-  rm -f "$w/cut.csv.part.flag"
-  if [[ $k -eq 1 ]]; then
-    # the second interruption must come from the resumed run
-    "$bin" "${compress[@]}" -o "$w/cut" >"$w/res$k.log" 2>&1 & pid=$!
-    sleep 1; kill -TERM $pid 2>/dev/null; wait $pid; rc=$?
-    [[ $rc -eq 130 || $rc -eq 0 ]] || note "resumed compress exited $rc"
-    grep -qi "resuming the compression" "$w/res$k.log" || note "the same compress command did not say it resumes: $(head -3 "$w/res$k.log")"
-    [[ $rc -eq 0 ]] && break
-  fi
-done
+interrupt '[[ -s $w/cut.csv.part ]]' "$bin" "${compress[@]}" -o "$w/cut"
+[[ -f $w/cut.checkpoint ]] || note "no checkpoint after SIGTERM"
+# The resumed run is interrupted too (once it has said that it resumes), then resumed to the end.
+interrupt 'grep -q "resuming the compression" "$w/int.log"' "$bin" "${compress[@]}" -o "$w/cut"
+grep -q "resuming the compression" "$w/int.log" || note "the same compress command did not say it resumes: $(head -2 "$w/int.log")"
 "$bin" "${compress[@]}" -o "$w/cut" >"$w/res.log" 2>&1 || note "compress resume failed: $(tail -2 "$w/res.log")"
 grep -qi "resum" "$w/res.log" || note "the last compress did not say it resumes"
 for phi in 0.25 0.3; do
@@ -52,11 +44,9 @@ diff <(cut -d, -f1-15 "$w/full.csv") <(cut -d, -f1-15 "$w/cut.csv") >/dev/null \
 
 # sphere: the relaxation resumes.
 cell=$w/full_phi0.3.agg
-sphere=(sphere "$cell" --radius 6 --seed 2 --relax-fast --threads 2)
+sphere=(sphere "$cell" --radius 9 --seed 2 --relax-fast --relax-min 8000 --threads 2)
 "$bin" "${sphere[@]}" -o "$w/s_full.agg" >/dev/null 2>&1 || { echo "FAIL: sphere"; exit 1; }
-"$bin" "${sphere[@]}" -o "$w/s_cut.agg" >"$w/s1.log" 2>&1 & pid=$!
-sleep 1; kill -TERM $pid 2>/dev/null; wait $pid; rc=$?
-if [[ $rc -ne 130 ]]; then note "sphere not interrupted (exit $rc): make it longer"; fi
+interrupt 'grep -q "sphere:" "$w/int.log"' "$bin" "${sphere[@]}" -o "$w/s_cut.agg"
 [[ -f $w/s_cut.agg.checkpoint ]] || note "no sphere checkpoint after SIGTERM"
 "$bin" "${sphere[@]}" -o "$w/s_cut.agg" >"$w/s2.log" 2>&1 || note "sphere resume failed: $(tail -2 "$w/s2.log")"
 grep -qi "resuming the relaxation" "$w/s2.log" || note "the same sphere command did not say it resumes"

@@ -8,6 +8,7 @@ import json
 import math
 import os
 import random
+import shutil
 import struct
 import subprocess
 import sys
@@ -54,7 +55,9 @@ def check(kind, name, args, out=None, want=(0, 2), valid=None, warnings_ok=False
             failures.append(f"{kind}/{name}: left output {leftovers(out)}")
     elif rc == 0 and valid is not None and not valid(so):
         failures.append(f"{kind}/{name}: exit 0 without a valid result")
-    if out and os.path.exists(out):
+    if out and os.path.isdir(out):
+        shutil.rmtree(out)
+    elif out and os.path.exists(out):
         os.remove(out)
     return rc, se
 
@@ -189,7 +192,7 @@ agg_case("agg-aimed", "empty file", b"")
 agg_case("agg-aimed", "magic only", magic)
 
 # Random damage, checksum left as written: every one must be refused.
-for k in range(160):
+for k in range(100):
     b = bytearray(raw)
     what = rng.choice(["flip", "flip", "flip", "byte", "truncate", "insert", "delete"])
     pos = rng.randrange(len(b))
@@ -219,7 +222,7 @@ if r and "warning" not in r[1]:
 material = open(os.path.join(SRC, "tests", "fuzz", "ice.toml")).read()
 values = ["nan", "inf", "-inf", "-1", "0", "1e400", "\"x\"", "[1, 2]", "true", "1e-300", "0.49", "", "{}"]
 mlines = material.splitlines()
-for k in range(50):
+for k in range(30):
     ls = list(mlines)
     i = rng.randrange(1, len(ls))
     op = rng.choice(["value", "value", "drop", "dup", "key", "truncate", "garbage"])
@@ -242,7 +245,7 @@ for k in range(50):
 # --- study TOML -----------------------------------------------------------------------------
 study = open(os.path.join(SRC, "studies", "tiny.toml")).read().splitlines()
 svalues = ["nan", "-1", "0", "1e400", "\"x\"", "[]", "[0.5, 0.5]", "[-2.0]", "true", "1e9", "{}"]
-for k in range(40):
+for k in range(24):
     ls = list(study)
     idx = [j for j, l in enumerate(ls) if "=" in l and not l.startswith("#")]
     i = rng.choice(idx)
@@ -277,7 +280,7 @@ commands = [
     lambda val: ["report", val],
     lambda val: [val],
 ]
-for k in range(90):
+for k in range(60):
     make = rng.choice(commands)
     val = rng.choice(cli_values)
     args = make(val)

@@ -47,7 +47,13 @@ bool same_bits(const ChannelEnergy& a, const ChannelEnergy& b) { return std::mem
 
 void expect_bitwise_equal(const System& a, const System& b) {
   EXPECT_EQ(a.step_count(), b.step_count());
-  EXPECT_EQ(std::memcmp(&a.params(), &b.params(), sizeof(ContactParams)), 0);
+  // Field by field: the struct's padding is not state (a checkpoint stores the fields by name).
+  const ContactParams &pa = a.params(), &pb = b.params();
+  const double da[] = {pa.r1, pa.R, pa.I1, pa.k_s, pa.k_r, pa.k_t, pa.xi_s_crit, pa.xi_crit, pa.phi_crit, pa.delta_break, pa.damping};
+  const double db[] = {pb.r1, pb.R, pb.I1, pb.k_s, pb.k_r, pb.k_t, pb.xi_s_crit, pb.xi_crit, pb.phi_crit, pb.delta_break, pb.damping};
+  EXPECT_EQ(std::memcmp(da, db, sizeof da), 0);
+  EXPECT_EQ(pa.slip_books_work, pb.slip_books_work);
+  EXPECT_EQ(pa.creation_books_potential, pb.creation_books_potential);
   const double ta = a.time(), tb = b.time();
   EXPECT_EQ(std::memcmp(&ta, &tb, sizeof ta), 0) << ta << " vs " << tb;
   EXPECT_TRUE(same_bits(a.particles().x, b.particles().x)) << "positions";

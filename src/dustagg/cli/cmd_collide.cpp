@@ -63,7 +63,7 @@ void add_collide_command(CLI::App& app) {
   cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
   cmd->callback([a] {
     require_positive(a->cfg.v_imp_m_s, "--velocity");
-    require_positive(a->cfg.dt, "--dt");
+    require_time_step(a->cfg.dt, "--dt");
     require_positive(a->cfg.end_coefficient, "--end-coefficient");
     require_finite(a->cfg.impact_parameter_r1, "--impact-parameter");
     require_positive(a->cfg.gap_r1, "--gap");

@@ -89,7 +89,7 @@ void add_compress_command(CLI::App& app) {
       if (!(p > 0 && p < 0.74)) throw InputError("--phi", fmt::format("filling factor {} outside (0, 0.74)", p));
     }
     require_positive(a->rate, "--strain-rate");
-    require_positive(a->dt, "--dt");
+    require_time_step(a->dt, "--dt");
     require_positive(a->log_every, "--log-every");
     require_finite(a->damping, "--damping");
     require_finite(a->hold, "--hold");

@@ -36,7 +36,7 @@ void add_pair_command(CLI::App& app) {
   cmd->add_flag("--no-friction", a->no_friction, "switch sliding, rolling and twisting friction off");
   cmd->callback([a] {
     require_positive(a->v, "--velocity");
-    require_positive(a->dt, "--dt");
+    require_time_step(a->dt, "--dt");
     require_finite(a->b, "--impact-parameter");
     const Material m = a->mat.resolve();
     const MaterialConstants c = derive_constants(m);

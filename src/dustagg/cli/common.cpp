@@ -46,6 +46,11 @@ void report_interrupted(const std::string& where) {
   fmt::print(stderr, "\ninterrupted at {}: checkpoint written; rerun the same command to resume\n", where);
 }
 
+void require_time_step(double dt, const std::string& option) {
+  require_positive(dt, option);
+  if (!(dt >= 1e-6 && dt <= 1)) throw InputError(option, fmt::format("time step {} t_c outside [1e-06, 1] t_c", dt));
+}
+
 void set_threads(int threads) {
   if (threads > 0) omp_set_num_threads(threads);
 }
