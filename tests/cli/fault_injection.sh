@@ -35,7 +35,10 @@ diff <(physics "$w/straight") <(physics "$w/killed") >/dev/null || note "study k
 rows=$(sqlite3 "$w/killed/results.sqlite" 'SELECT COUNT(*) FROM collisions')
 distinct=$(sqlite3 "$w/killed/results.sqlite" 'SELECT COUNT(*) FROM (SELECT DISTINCT phi, radius_r1, v_m_per_s, sample FROM collisions)')
 [[ $rows -eq 2 && $distinct -eq 2 ]] || note "killed study: $rows rows ($distinct distinct), want 2"
-compgen -G "$w/killed/**/*.tmp.*" >/dev/null && note "temporaries left in the killed study"
+# Every file under a final name is whole (a killed writer leaves at most NAME.tmp.PID behind).
+while IFS= read -r f; do
+  "$bin" info "$f" >/dev/null 2>&1 || note "killed study: $f does not read: $("$bin" info "$f" 2>&1)"
+done < <(find "$w/killed" -name '*.agg')
 
 # --- a full disk: a file-size limit ---------------------------------------------------------------
 "$bin" bcca --monomers 256 --seed 3 -o "$w/b.agg" >/dev/null || { echo "FAIL: bcca"; exit 1; }
@@ -45,11 +48,12 @@ full_disk() {  # name, command...: must fail with one error line, the earlier ou
   local name=$1; shift
   (ulimit -f 16; "$@") >"$w/fd.out" 2>"$w/fd.err"; local rc=$?
   if [[ $rc -ne 2 ]]; then note "full disk, $name: exit $rc, want 2 ($(tail -c 200 "$w/fd.err"))"; return; fi
-  [[ $(grep -c . "$w/fd.err") -eq 1 ]] && grep -q '^dustagg: error: .*disk full' "$w/fd.err" \
+  # one error line, the last (a long command's progress lines may come before it)
+  [[ $(grep -c '^dustagg: error: ' "$w/fd.err") -eq 1 ]] && tail -1 "$w/fd.err" | grep -q '^dustagg: error: .*disk full' \
     || note "full disk, $name: not one clear error line: $(cat "$w/fd.err")"
   cmp -s "$w/b.agg" "$w/b.before" && cmp -s "$w/b.vtp" "$w/vtp.before" || note "full disk, $name: an earlier output changed"
   compgen -G "$w/*.tmp.*" >/dev/null && note "full disk, $name: temporary left: $(ls "$w" | grep tmp)"
-  echo "ok: full disk, $name -> $(cat "$w/fd.err")"
+  echo "ok: full disk, $name -> $(tail -1 "$w/fd.err")"
 }
 full_disk "bcca over an existing file" "$bin" bcca --monomers 256 --seed 4 -o "$w/b.agg"
 full_disk "export over an existing file" "$bin" export "$w/b.agg" -o "$w/b.vtp"
