@@ -12,6 +12,7 @@ import shutil
 import struct
 import subprocess
 import sys
+import warnings
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import records  # noqa: E402
@@ -89,6 +90,15 @@ assert nc > 0
 
 def agg_case(kind, name, blob, want=(2,)):
     p = write("m.agg", blob)
+    # The Python reader makes the same checks: it refuses what dustagg refuses.
+    try:
+        records.dustagg_io.read(p)
+        if want == (2,):
+            failures.append(f"{kind}/{name}: python/dustagg_io.py accepted it")
+    except records.dustagg_io.FileError:
+        pass
+    except Exception as e:  # noqa: BLE001 - anything else is a reader bug
+        failures.append(f"{kind}/{name}: python/dustagg_io.py raised {type(e).__name__}: {e}")
     if counts.get(kind, 0) % 2:
         check(kind, name, ["export", p, "-o", os.path.join(W, "m.vtp")], out=os.path.join(W, "m.vtp"), want=want)
     else:
@@ -213,6 +223,14 @@ for k in range(100):
 
 # The previous format (version 1, no checksum) still reads, with a warning.
 legacy = records.join(magic, with_header(format_version=1), data, sign=False)
+try:
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        records.dustagg_io.read(write("v1.agg", legacy))
+    if not caught:
+        failures.append("agg-v1: python/dustagg_io.py gave no warning for a file without checksum")
+except records.dustagg_io.FileError as e:
+    failures.append(f"agg-v1: python/dustagg_io.py refused a version 1 file: {e}")
 r = check("agg-v1", "version 1 file", ["info", write("v1.agg", legacy), "--json"], want=(0,), valid=valid_json,
           warnings_ok=True)
 if r and "warning" not in r[1]:
