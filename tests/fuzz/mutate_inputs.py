@@ -236,14 +236,11 @@ r = check("agg-v1", "version 1 file", ["info", write("v1.agg", legacy), "--json"
 if r and "warning" not in r[1]:
     failures.append("agg-v1: no warning that the file has no checksum")
 
-# --- material TOML --------------------------------------------------------------------------
-material = open(os.path.join(SRC, "tests", "fuzz", "ice.toml")).read()
-values = ["nan", "inf", "-inf", "-1", "0", "1e400", "\"x\"", "[1, 2]", "true", "1e-300", "0.49", "", "{}"]
-mlines = material.splitlines()
-for k in range(30):
-    ls = list(mlines)
-    i = rng.randrange(1, len(ls))
-    op = rng.choice(["value", "value", "drop", "dup", "key", "truncate", "garbage"])
+# --- material and study TOML -------------------------------------------------------------
+def mutate_toml(lines, i, ops, values):
+    """One mutation of line i (or of the whole text): (what was done, the text)."""
+    ls = list(lines)
+    op = rng.choice(ops)
     if op == "value":
         ls[i] = ls[i].split("=")[0] + "= " + rng.choice(values)
     elif op == "drop":
@@ -257,29 +254,25 @@ for k in range(30):
         text = text[:rng.randrange(len(text))]
     if op == "garbage":
         text = text[:rng.randrange(len(text))] + "\x00\xff[[" + text
+    return op, text
+
+
+material = open(os.path.join(SRC, "tests", "fuzz", "ice.toml")).read().splitlines()
+values = ["nan", "inf", "-inf", "-1", "0", "1e400", "\"x\"", "[1, 2]", "true", "1e-300", "0.49", "", "{}"]
+for k in range(30):
+    op, text = mutate_toml(material, rng.randrange(1, len(material)),
+                           ["value", "value", "drop", "dup", "key", "truncate", "garbage"], values)
     p = write("m.toml", text.encode("utf-8", "surrogateescape"))
     check("material-toml", f"{op}:{k}", ["material", "--file", p, "--json"], valid=valid_json)
 
-# --- study TOML -----------------------------------------------------------------------------
 study = open(os.path.join(SRC, "studies", "tiny.toml")).read().splitlines()
 svalues = ["nan", "-1", "0", "1e400", "\"x\"", "[]", "[0.5, 0.5]", "[-2.0]", "true", "1e9", "{}"]
+settings = [j for j, line in enumerate(study) if "=" in line and not line.startswith("#")]
 for k in range(24):
-    ls = list(study)
-    idx = [j for j, l in enumerate(ls) if "=" in l and not l.startswith("#")]
-    i = rng.choice(idx)
-    op = rng.choice(["value", "value", "drop", "dup", "truncate"])
-    if op == "value":
-        ls[i] = ls[i].split("=")[0] + "= " + rng.choice(svalues)
-    elif op == "drop":
-        del ls[i]
-    elif op == "dup":
-        ls.insert(i, ls[i])
-    text = "\n".join(ls) + "\n"
-    if op == "truncate":
-        text = text[:rng.randrange(len(text))]
+    op, text = mutate_toml(study, rng.choice(settings), ["value", "value", "drop", "dup", "truncate"], svalues)
     p = write("s.toml", text.encode())
     out = os.path.join(W, f"study{k}")
-    r = check("study-toml", f"{op}:{k}", ["study", "slurm", p, "-o", out], out=out)
+    check("study-toml", f"{op}:{k}", ["study", "slurm", p, "-o", out], out=out)
 
 # --- command-line values --------------------------------------------------------------------
 cli_values = ["nan", "inf", "-inf", "-1", "0", "1e400", "abc", "", "1,2", "0x10", "--", "2", "-0", "1e-320"]
