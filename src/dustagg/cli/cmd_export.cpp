@@ -15,7 +15,7 @@ void add_export_command(CLI::App& app) {
   auto a = std::make_shared<Args>();
   cmd->add_option("file", a->file, "aggregate file (.agg)")->required();
   cmd->add_option("-o,--output", a->out, "output .vtp file")->required();
-  cmd->add_flag("--binary", a->binary, "inline base64 binary arrays (exact, about 3x smaller than ascii; OVITO and ParaView read them)");
+  cmd->add_flag("--binary", a->binary, "inline base64 binary arrays (every bit kept, a little smaller than ascii; OVITO and ParaView read them)");
   cmd->callback([a] {
     const AggregateFile f = read_input(a->file);
     write_vtp(a->out, f.agg, derive_constants(f.material), {}, a->binary ? VtkEncoding::Base64 : VtkEncoding::Ascii);

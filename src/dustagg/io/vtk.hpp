@@ -1,6 +1,6 @@
 #pragma once
 // VTK XML PolyData snapshots (.vtp, vertices only; ascii arrays, or inline base64 binary ones,
-// about 3x smaller and exact) and the .pvd index that OVITO and ParaView open. Array names follow
+// exact, a little smaller) and the .pvd index that OVITO and ParaView open. Array names follow
 // OVITO's automatic mapping (id, radius, v, omega, type).
 #include <string>
 #include <vector>
