@@ -27,7 +27,13 @@ inline long first_difference(const std::vector<Vec3>& a, const std::vector<Vec3>
 
 inline void expect_same_state(const Stepper& a, const Stepper& b) {
   EXPECT_EQ(a.step_count(), b.step_count());
-  EXPECT_EQ(std::memcmp(&a.params(), &b.params(), sizeof(ContactParams)), 0);
+  // Field by field: the struct's padding is not state (a checkpoint stores the fields by name).
+  const ContactParams &pa = a.params(), &pb = b.params();
+  const double da[] = {pa.r1, pa.R, pa.I1, pa.k_s, pa.k_r, pa.k_t, pa.xi_s_crit, pa.xi_crit, pa.phi_crit, pa.delta_break, pa.damping};
+  const double db[] = {pb.r1, pb.R, pb.I1, pb.k_s, pb.k_r, pb.k_t, pb.xi_s_crit, pb.xi_crit, pb.phi_crit, pb.delta_break, pb.damping};
+  EXPECT_EQ(std::memcmp(da, db, sizeof da), 0) << "contact-law coefficients";
+  EXPECT_EQ(pa.slip_books_work, pb.slip_books_work);
+  EXPECT_EQ(pa.creation_books_potential, pb.creation_books_potential);
   EXPECT_TRUE(same_bits(a.time(), b.time())) << a.time() << " vs " << b.time();
   const Particles &pa = a.particles(), &pb = b.particles();
   EXPECT_EQ(first_difference(pa.x, pb.x), -1) << "positions";
