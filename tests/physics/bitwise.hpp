@@ -28,12 +28,12 @@ inline long first_difference(const std::vector<Vec3>& a, const std::vector<Vec3>
 inline void expect_same_state(const Stepper& a, const Stepper& b) {
   EXPECT_EQ(a.step_count(), b.step_count());
   // Field by field: the struct's padding is not state (a checkpoint stores the fields by name).
-  const ContactParams &pa = a.params(), &pb = b.params();
-  const double da[] = {pa.r1, pa.R, pa.I1, pa.k_s, pa.k_r, pa.k_t, pa.xi_s_crit, pa.xi_crit, pa.phi_crit, pa.delta_break, pa.damping};
-  const double db[] = {pb.r1, pb.R, pb.I1, pb.k_s, pb.k_r, pb.k_t, pb.xi_s_crit, pb.xi_crit, pb.phi_crit, pb.delta_break, pb.damping};
+  const ContactParams &ca = a.params(), &cb = b.params();
+  const double da[] = {ca.r1, ca.R, ca.I1, ca.k_s, ca.k_r, ca.k_t, ca.xi_s_crit, ca.xi_crit, ca.phi_crit, ca.delta_break, ca.damping};
+  const double db[] = {cb.r1, cb.R, cb.I1, cb.k_s, cb.k_r, cb.k_t, cb.xi_s_crit, cb.xi_crit, cb.phi_crit, cb.delta_break, cb.damping};
   EXPECT_EQ(std::memcmp(da, db, sizeof da), 0) << "contact-law coefficients";
-  EXPECT_EQ(pa.slip_books_work, pb.slip_books_work);
-  EXPECT_EQ(pa.creation_books_potential, pb.creation_books_potential);
+  EXPECT_EQ(ca.slip_books_work, cb.slip_books_work);
+  EXPECT_EQ(ca.creation_books_potential, cb.creation_books_potential);
   EXPECT_TRUE(same_bits(a.time(), b.time())) << a.time() << " vs " << b.time();
   const Particles &pa = a.particles(), &pb = b.particles();
   EXPECT_EQ(first_difference(pa.x, pb.x), -1) << "positions";
