@@ -47,7 +47,7 @@ for R in $radii; do
   for v in $velocities; do
     run=$out/collide_R${R}_v$v
     [[ -f $run/summary.json ]] || "$bin" collide "$s" --velocity "$v" --seed 1 --end-coefficient "$cend" \
-      --stop-when-separated --quiet "${threads[@]}" -o "$run"
+      --early-end on --quiet "${threads[@]}" -o "$run"
   done
 done
 python3 - "$out" <<'EOF'

@@ -119,10 +119,11 @@ TEST(Collide, SlowCollisionSticksAndBooksClose) {
   }
 }
 
-// --stop-when-separated: a grazing collision (impact parameter 15 r1 for two R = 8 r1 spheres)
-// at 10 m/s bounces; the run ends once the bodies have been apart for 1e3 t_c and recede, well
-// before t_end, with the outcome of the full run.
-TEST(Collide, GrazingBounceEndsEarlyOnlyWhenAsked) {
+// Early ends (issue 16): a grazing collision (impact parameter 15 r1 for two R = 8 r1 spheres) at
+// 10 m/s bounces. Run to t_end in shadow mode, the bouncing rule says where it would have stopped
+// and what it would have concluded; run with --early-end on, the run stops exactly there (the same
+// step: the rules are evaluated at the same samples), with the outcome of the full run.
+TEST(Collide, GrazingBounceEndsEarlyWhereShadowModeSaysItWould) {
   const std::string path = make_sphere_file("s8.agg", 8, 0.5, 3);
   std::atomic<bool> stop{false};
   CollisionConfig cfg;
@@ -130,28 +131,41 @@ TEST(Collide, GrazingBounceEndsEarlyOnlyWhenAsked) {
   cfg.seed = 1;
   cfg.impact_parameter_r1 = 15;
   cfg.progress = false;
+  cfg.early_end = EarlyEnd::Shadow;
   const fs::path full = fresh_dir("graze-full");
   ASSERT_EQ(run_collision(cfg, inputs_for(path), full.string(), stop), RunStatus::Finished);
-  cfg.stop_when_separated = true;
+  cfg.early_end = EarlyEnd::On;
   const fs::path early = fresh_dir("graze-early");
   ASSERT_EQ(run_collision(cfg, inputs_for(path), early.string(), stop), RunStatus::Finished);
   const auto a = read_json(full / "summary.json"), b = read_json(early / "summary.json");
   ASSERT_EQ(a["outcome"], "bounce") << "the scenario must bounce, or this tests nothing";
   EXPECT_FALSE(a["ended_early"].get<bool>());
+  const auto& sh = a["early_end"];
+  EXPECT_EQ(sh["mode"], "shadow");
+  ASSERT_EQ(sh["rule"], "apart_receding");
+  EXPECT_EQ(sh["outcome_at_stop"], a["outcome"]);
+  EXPECT_EQ(sh["outcome_at_t_end"], a["outcome"]);
+  EXPECT_TRUE(sh["rules"]["turned_back_joined"].is_null());
+  EXPECT_LT(sh["fraction_of_t_end"].get<double>(), 0.5);
   EXPECT_TRUE(b["ended_early"].get<bool>());
-  EXPECT_TRUE(b["config"]["stop_when_separated"].get<bool>());
+  EXPECT_EQ(b["config"]["early_end"], "on");
+  EXPECT_EQ(b["early_end"]["rule"], "apart_receding");
+  EXPECT_EQ(b["steps"], sh["steps_at_stop"]);
+  EXPECT_EQ(b["early_end"]["t_stop_s"], sh["t_stop_s"]);
+  EXPECT_EQ(b["f_gro"], sh["f_gro_at_stop"]);
   EXPECT_LT(b["steps"].get<int64_t>(), a["steps"].get<int64_t>() / 2);
   EXPECT_EQ(b["outcome"], a["outcome"]);
   EXPECT_EQ(b["n_largest"], a["n_largest"]);
   EXPECT_EQ(b["n_second"], a["n_second"]);
   EXPECT_LT(b["energy_error_rel"].get<double>(), 1e-3);
-  // The last energetics row is at the step it stopped at (sampled there even off the sampling grid).
+  // The last energetics row is the sample the run stopped at.
   std::ifstream csv(early / "timeseries.csv");
   std::string line, last;
   while (std::getline(csv, line)) last = line;
   ASSERT_FALSE(last.empty());
   const double t_stop = b["steps"].get<double>() * b["config"]["dt_tc"].get<double>() * b["constants"]["t_c_s"].get<double>();
   EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), t_stop, 1e-9 * t_stop);
+  EXPECT_NEAR(b["early_end"]["t_stop_s"].get<double>(), t_stop, 1e-9 * t_stop);
 }
 
 TEST(Collide, SameSeedSameSummaryAndResumeIsExact) {

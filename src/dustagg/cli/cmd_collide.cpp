@@ -44,6 +44,7 @@ void add_collide_command(CLI::App& app) {
     std::string a, b, out;
     CollisionConfig cfg;
     bool force = false, quiet = false;
+    std::string early_end = "off";
     int threads = 0;
   };
   auto a = std::make_shared<Args>();
@@ -61,8 +62,10 @@ void add_collide_command(CLI::App& app) {
   cmd->add_option("--sample-every", a->cfg.sample_every, "steps between energetics samples (default: ~2000 per run)");
   cmd->add_option("--snapshot-every", a->cfg.snapshot_every, "steps between extra .vtp snapshots (default: none)");
   cmd->add_option("--checkpoint-every", a->cfg.checkpoint_every_s, "wall seconds between checkpoints")->capture_default_str();
-  cmd->add_flag("--stop-when-separated", a->cfg.stop_when_separated,
-                "end early once the bodies have been apart for 1e3 t_c and recede");
+  cmd->add_option("--early-end", a->early_end,
+                  "off: run to t_end; on: stop once the outcome is settled (docs/collisions.md); shadow: run to t_end "
+                  "and record when each rule would have stopped")
+      ->capture_default_str();
   cmd->add_option("--threads", a->threads, "OpenMP threads");
   cmd->add_flag("--force", a->force, "overwrite a finished run or a checkpoint of another run in the directory");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
@@ -75,6 +78,11 @@ void add_collide_command(CLI::App& app) {
     require_finite(a->cfg.radius_r1, "--radius");
     if (a->cfg.radius_r1 < 0) throw InputError("--radius", "must not be negative");
     if (a->cfg.sample_every < 0 || a->cfg.snapshot_every < 0) throw InputError("--sample-every/--snapshot-every", "must not be negative");
+    try {
+      a->cfg.early_end = early_end_from_string(a->early_end);
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--early-end", e.what());
+    }
     set_threads(a->threads);
     CollisionInputs in;
     in.path_a = a->a;

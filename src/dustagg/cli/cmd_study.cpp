@@ -2,6 +2,7 @@
 #include <fmt/core.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -79,6 +80,11 @@ StudySpec recorded_spec(const std::string& dir) {
 void print_collect(const CollectReport& r, const std::string& dir) {
   fmt::print("collected {} collisions ({} missing) and {} spheres into {}\n", r.collisions, r.missing, r.spheres,
              (fs::path(dir) / "results.sqlite").string());
+  fmt::print("  particle-steps of the collisions: {:.4g}\n", r.particle_steps);
+  if (r.shadow_runs > 0)
+    fmt::print("  shadow mode ({} runs): {:.4g} particle-steps with early ends ({:.2f}x fewer), {} outcomes changed\n",
+               r.shadow_runs, r.particle_steps_early_end, r.particle_steps / std::max(1.0, r.particle_steps_early_end),
+               r.shadow_outcome_changes);
   if (r.results.contains("m_v1_g"))
     for (const auto& [phi, m] : r.results["m_v1_g"].items()) fmt::print("  phi {}: m_v1 = {:.3e} g\n", phi, m.get<double>());
 }
@@ -108,7 +114,6 @@ void add_study_command(CLI::App& app) {
     if (rank == 0) spec = prepare_directory(ra->file, ra->dir, ra->force);
     if (ra->mpi) MPI_Barrier(MPI_COMM_WORLD);
     if (rank != 0) spec = recorded_spec(ra->dir);
-    const auto tasks = plan_study(spec, ra->dir);
     RunnerOptions opt;
     opt.jobs = ra->jobs;
     opt.program = self_executable();
@@ -116,7 +121,28 @@ void add_study_command(CLI::App& app) {
     opt.progress = !ra->quiet && rank == 0;
     std::signal(SIGINT, on_study_signal);
     std::signal(SIGTERM, on_study_signal);
-    const RunnerReport r = ra->mpi ? run_tasks_mpi(tasks, opt, g_study_stop) : run_tasks_locally(tasks, opt, g_study_stop);
+    // Rounds: a full grid is planned whole and takes one; a threshold search plans what its results
+    // so far ask for, so each round's results may ask for more (study/search.hpp).
+    std::vector<StudyTask> tasks = plan_study(spec, ra->dir);
+    RunnerReport r;
+    for (bool first = true;; first = false) {
+      const RunnerReport round = ra->mpi ? run_tasks_mpi(tasks, opt, g_study_stop) : run_tasks_locally(tasks, opt, g_study_stop);
+      if (first) r.already_done = round.already_done;
+      r.ran += round.ran;
+      r.failed += round.failed;
+      r.skipped_after_failure += round.skipped_after_failure;
+      r.failed_ids.insert(r.failed_ids.end(), round.failed_ids.begin(), round.failed_ids.end());
+      r.interrupted = r.interrupted || round.interrupted;
+      if (ra->mpi) MPI_Barrier(MPI_COMM_WORLD);  // every rank replans from the same finished files
+      int more = 0;
+      if (rank == 0 && !r.failed && !r.interrupted && round.ran > 0) {
+        tasks = plan_study(spec, ra->dir);
+        for (const auto& t : tasks) more |= !task_done(t);
+      }
+      if (ra->mpi) MPI_Bcast(&more, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      if (!more) break;
+      if (rank != 0) tasks = plan_study(spec, ra->dir);
+    }
     if (ra->mpi) MPI_Finalize();
     if (rank != 0) return;
     fmt::print("study {}: {} tasks, {} already done, {} run now, {} failed, {} not run (after a failure)\n", spec.name,
@@ -159,6 +185,9 @@ void add_study_command(CLI::App& app) {
   slurm->add_option("--cpus", sa->cpus, "CPUs (OpenMP threads) per array task")->capture_default_str();
   slurm->callback([sa] {
     const StudySpec spec = prepare_directory(sa->file, sa->dir, false);
+    if (spec.grid_mode == "search")
+      throw InputError(sa->file + ": [grid].mode", "a threshold search decides its next radii from its results: run it "
+                                                    "with `study run` (--jobs or --mpi), not as fixed Slurm arrays");
     SlurmOptions so;
     so.partition = sa->partition;
     so.time = sa->time;

@@ -10,6 +10,7 @@
 #include "dustagg/build/aggregate_stats.hpp"
 #include "dustagg/build/relax.hpp"
 #include "dustagg/io/aggregate_file.hpp"
+#include "dustagg/io/progress_line.hpp"
 
 namespace dustagg::cli {
 
@@ -23,22 +24,7 @@ struct RelaxArgs {
 nlohmann::json relax_options_json(const RelaxOptions& o);
 nlohmann::json relax_report_json(const RelaxReport& r);
 
-// One status line on stderr: rewritten in place on a terminal (at most once a second), a new
-// line every 30 s otherwise (log files).
-class ProgressLine {
- public:
-  explicit ProgressLine(std::string name);
-  void update(const std::string& text, bool force = false);
-  void finish();
-  double elapsed_s() const;
-
- private:
-  std::string name_;
-  bool tty_;
-  bool dirty_ = false;
-  std::chrono::steady_clock::time_point start_, last_;
-};
-std::string format_duration(double seconds);
+// The progress line (ProgressLine, format_duration) is dustagg/io/progress_line.hpp, shared with collide.
 
 // The `info` summary: sizes in r1 and metres, filling factor, coordination histogram.
 nlohmann::json stats_json(const AggregateStats& s, const MaterialConstants& c);

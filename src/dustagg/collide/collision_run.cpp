@@ -1,7 +1,6 @@
 #include "dustagg/collide/collision_run.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -15,11 +14,13 @@
 #include "dustagg/collide/energetics.hpp"
 #include "dustagg/collide/outcome.hpp"
 #include "dustagg/collide/phases.hpp"
+#include "dustagg/collide/settle_rules.hpp"
 #include "dustagg/collide/two_body.hpp"
 #include "dustagg/engine/checkpoint.hpp"
 #include "dustagg/io/atomic_file.hpp"
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/manifest.hpp"
+#include "dustagg/io/progress_line.hpp"
 #include "dustagg/io/vtk.hpp"
 
 namespace fs = std::filesystem;
@@ -29,10 +30,24 @@ namespace dustagg {
 namespace {
 
 constexpr const char* kCheckpointMagic = "DUSTAGG-COLLISION-CHECKPOINT-1\n";
-constexpr double kSeparatedFor = 1e3;  // t_c without mutual contact before an early stop (A2)
 
 // Time-series columns, code units in memory; converted to SI when written.
-enum Col { T, DELTA, DDELTA, KAGG, UN, EKIN, EEL, EDIS, EDN, EDS, EDR, EDT, ECREATE, ETOT, NC, NCB, NCOL };
+enum Col { T, DELTA, DDELTA, KAGG, UN, EKIN, EEL, EDIS, EDN, EDS, EDR, EDT, ECREATE, ETOT, NC, NCB, FGRO, NCOL };
+
+// What a settle rule concluded where it fired: the outcome measured at that sample.
+struct SettleRecord {
+  double t = 0, f_gro = 0;
+  int64_t step = 0;
+  std::string outcome;
+};
+nlohmann::json record_json(const std::optional<SettleRecord>& r) {
+  if (!r) return nullptr;
+  return {r->t, r->f_gro, r->step, r->outcome};
+}
+std::optional<SettleRecord> record_from(const nlohmann::json& j) {
+  if (j.is_null()) return std::nullopt;
+  return SettleRecord{j[0].get<double>(), j[1].get<double>(), j[2].get<int64_t>(), j[3].get<std::string>()};
+}
 
 struct RunState {
   double t_end = 0, t_footnote = 0;
@@ -43,7 +58,8 @@ struct RunState {
   bool footnote_done = false;
   double f_gro_footnote = 0;
   int64_t n_largest_footnote = 0;
-  double t_last_between = -1;  // last sample time with contacts between the bodies
+  SettleRules rules;
+  std::optional<SettleRecord> stick_at, bounce_at;  // where each rule fired, if it did
   bool ended_early = false;
   std::vector<PvdEntry> snapshots;
   double wall_s = 0;
@@ -92,7 +108,8 @@ void write_checkpoint(const std::string& path, const nlohmann::json& identity, c
                       {"U0", st.U0},                {"E0", st.E0},
                       {"rows", st.rows},            {"tracker", tracker_json(st.tracker)},
                       {"footnote_done", st.footnote_done}, {"f_gro_footnote", st.f_gro_footnote},
-                      {"n_largest_footnote", st.n_largest_footnote}, {"t_last_between", st.t_last_between},
+                      {"n_largest_footnote", st.n_largest_footnote}, {"rules", st.rules.state()},
+                      {"stick_at", record_json(st.stick_at)}, {"bounce_at", record_json(st.bounce_at)},
                       {"wall_s", st.wall_s}};
   nlohmann::json snaps = nlohmann::json::array();
   for (const auto& e : st.snapshots) snaps.push_back({e.time_s, e.file});
@@ -125,7 +142,9 @@ bool read_checkpoint(const std::string& path, nlohmann::json& identity, RunState
   st.rows = j.at("rows").get<std::vector<std::array<double, NCOL>>>();
   st.tracker = tracker_from(j.at("tracker"));
   st.footnote_done = j.at("footnote_done"); st.f_gro_footnote = j.at("f_gro_footnote");
-  st.n_largest_footnote = j.at("n_largest_footnote"); st.t_last_between = j.at("t_last_between");
+  st.n_largest_footnote = j.at("n_largest_footnote");
+  st.rules.restore(j.at("rules"));
+  st.stick_at = record_from(j.at("stick_at")); st.bounce_at = record_from(j.at("bounce_at"));
   st.wall_s = j.at("wall_s");
   for (const auto& e : j.at("snapshots")) st.snapshots.push_back({e[0].get<double>(), e[1].get<std::string>()});
   try {
@@ -176,24 +195,66 @@ void write_timeseries(const std::string& path, const RunState& st, const Materia
   const double edis_mc = have_mc ? st.rows[row_at(st.rows, st.tracker.t_mc_)][EDIS] : 0;
   std::ostringstream o;
   o << "t_s,delta_agg_m,ddelta_agg_m_per_s,K_agg_J,Delta_U_J,E_kin_J,E_elastic_J,E_dis_J,E_dis_normal_J,E_dis_slide_J,"
-       "E_dis_roll_J,E_dis_twist_J,E_dis_pull_J,E_create_J,E_total_J,contacts,contacts_between,U_bind_J\n";
+       "E_dis_roll_J,E_dis_twist_J,E_dis_pull_J,E_create_J,E_total_J,contacts,contacts_between,U_bind_J,f_gro\n";
   for (const auto& r : st.rows) {
     const double pull = (have_mc && r[T] >= st.tracker.t_mc_) ? (r[EDIS] - edis_mc) * E : 0.0;
-    o << fmt::format("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{},{},{:.9e}\n",
+    o << fmt::format("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{},{},{:.9e},{:.6g}\n",
                      r[T] * ts, r[DELTA] * Lm, r[DDELTA] * V, r[KAGG] * E, (r[UN] - st.U0) * E, r[EKIN] * E, r[EEL] * E,
                      r[EDIS] * E, r[EDN] * E, r[EDS] * E, r[EDR] * E, r[EDT] * E, pull, r[ECREATE] * E, r[ETOT] * E,
-                     static_cast<int64_t>(r[NC]), static_cast<int64_t>(r[NCB]), r[NCB] * c.E_break * E);
+                     static_cast<int64_t>(r[NC]), static_cast<int64_t>(r[NCB]), r[NCB] * c.E_break * E, r[FGRO]);
   }
   write_text_atomically(path, o.str());
 }
 
-std::string eta_string(double s) {
-  if (!std::isfinite(s) || s < 0) return "?";
-  const long v = static_cast<long>(s);
-  return fmt::format("{}h{:02}m{:02}s", v / 3600, (v / 60) % 60, v % 60);
+// summary.json's early_end block: the rule that stopped the run (on) or would have (shadow), where
+// and with what outcome; in shadow mode also the outcome at t_end and each rule's own firing.
+nlohmann::json early_end_json(EarlyEnd mode, const RunState& st, const Outcome& at_end, int64_t steps, std::size_t n,
+                              double t_c_s) {
+  nlohmann::json j = {{"mode", to_string(mode)}, {"rule", nullptr}, {"t_stop_s", nullptr},
+                      {"outcome_at_stop", nullptr}, {"f_gro_at_stop", nullptr}};
+  if (mode == EarlyEnd::Off) return j;
+  const std::optional<SettleDecision> first = st.rules.first();
+  const std::optional<SettleRecord>& rec = !first ? std::nullopt : (first->sticks() ? st.stick_at : st.bounce_at);
+  if (rec) {
+    j["rule"] = to_string(first->rule);
+    j["t_stop_s"] = rec->t * t_c_s;
+    j["outcome_at_stop"] = rec->outcome;
+    j["f_gro_at_stop"] = rec->f_gro;
+    j["steps_at_stop"] = rec->step;
+    j["particle_steps_at_stop"] = static_cast<double>(n) * static_cast<double>(rec->step);
+  }
+  if (mode == EarlyEnd::Shadow) {
+    j["t_end_s"] = st.t_end * t_c_s;
+    j["outcome_at_t_end"] = at_end.kind;
+    j["f_gro_at_t_end"] = at_end.f_gro;
+    j["fraction_of_t_end"] = rec ? nlohmann::json(rec->t / st.t_end) : nlohmann::json(1.0);
+    j["particle_steps_at_t_end"] = static_cast<double>(n) * static_cast<double>(steps);
+    auto one = [&](const std::optional<SettleRecord>& r) {
+      if (!r) return nlohmann::json(nullptr);
+      return nlohmann::json{{"t_s", r->t * t_c_s}, {"outcome", r->outcome}, {"f_gro", r->f_gro}, {"step", r->step}};
+    };
+    j["rules"] = {{to_string(SettleRule::TurnedBackJoined), one(st.stick_at)},
+                  {to_string(SettleRule::ApartReceding), one(st.bounce_at)}};
+  }
+  return j;
 }
 
 }  // namespace
+
+const char* to_string(EarlyEnd e) {
+  switch (e) {
+    case EarlyEnd::Off: return "off";
+    case EarlyEnd::On: return "on";
+    case EarlyEnd::Shadow: return "shadow";
+  }
+  return "?";
+}
+
+EarlyEnd early_end_from_string(const std::string& s) {
+  for (EarlyEnd e : {EarlyEnd::Off, EarlyEnd::On, EarlyEnd::Shadow})
+    if (s == to_string(e)) return e;
+  throw std::invalid_argument("'" + s + "' is not off, on or shadow");
+}
 
 nlohmann::json collision_identity(const CollisionConfig& cfg, const CollisionInputs& in) {
   return {{"v_imp_m_s", cfg.v_imp_m_s},
@@ -206,7 +267,7 @@ nlohmann::json collision_identity(const CollisionConfig& cfg, const CollisionInp
           {"radius_r1", cfg.radius_r1},
           {"sample_every", cfg.sample_every},
           {"snapshot_every", cfg.snapshot_every},
-          {"stop_when_separated", cfg.stop_when_separated},
+          {"early_end", to_string(cfg.early_end)},
           {"input_a", {{"path", in.path_a}, {"fnv64", fmt::format("{:016x}", file_hash(in.path_a))}}},
           {"input_b", {{"path", in.path_b}, {"fnv64", fmt::format("{:016x}", file_hash(in.path_b))}}}};
 }
@@ -253,6 +314,9 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     ContactParams params = ContactParams::from(mc);
     params.damping = 0;  // no damping in collisions (PHYSICS.md 4)
     sys = make_system(std::move(both), params, cfg.dt);
+    SettleConfig sc;
+    sc.r1 = mc.r1;
+    st.rules = SettleRules(sc);
     st.t_end = cfg.end_coefficient * (R_agg / mc.r1) / cfg.v_imp_m_s;
     st.t_footnote = st.t_end / cfg.footnote_factor;
     st.n_steps = static_cast<int64_t>(std::ceil(st.t_end / cfg.dt));
@@ -286,8 +350,15 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     r[EDN] = s.books.dissipated.normal; r[EDS] = s.books.dissipated.slide; r[EDR] = s.books.dissipated.roll;
     r[EDT] = s.books.dissipated.twist; r[ECREATE] = s.books.created; r[ETOT] = s.books.total();
     r[NC] = static_cast<double>(s.contacts); r[NCB] = static_cast<double>(s.contacts_between);
+    // The clusters at every sample after contact: what the settle rules decide on.
+    std::optional<Outcome> now;
+    if (st.tracker.contacted() || s.contacts_between > 0) now = measure_outcome(sys, n1, n2);
+    r[FGRO] = now ? now->f_gro : 0.0;
     st.rows.push_back(r);
-    if (s.contacts_between > 0) st.t_last_between = s.t;
+    const SettleRules::Fired fired = st.rules.feed({s.t, s.ddelta_agg, r[FGRO]});
+    if (fired.stick) st.stick_at = SettleRecord{s.t, r[FGRO], sys.step_count(), now->kind};
+    if (fired.bounce) st.bounce_at = SettleRecord{s.t, r[FGRO], sys.step_count(), now->kind};
+    if (cfg.early_end == EarlyEnd::On && (fired.stick || fired.bounce)) st.ended_early = true;
     switch (st.tracker.feed(s.t, s.delta_agg, s.ddelta_agg, s.K_agg, s.contacts_between)) {
       case PhaseEvent::Contact: st.at_contact = sys.particle_dissipation(); st.at_mc = st.at_contact; break;
       case PhaseEvent::NewMaxCompression:
@@ -301,9 +372,9 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   };
   if (!resumed) sample();
 
-  auto t_last_ckpt = std::chrono::steady_clock::now(), t_last_progress = t_last_ckpt;
+  auto t_last_ckpt = std::chrono::steady_clock::now();
   const int64_t step0 = sys.step_count();
-  const bool tty = ::isatty(2);
+  ProgressLine line("collide");
   auto checkpoint = [&] {
     ScopedTimer timer(sys.timers().output);
     const auto now = std::chrono::steady_clock::now();
@@ -317,27 +388,21 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   };
 
   // Steps up to the next one after which something has to happen (a sample, a snapshot, the
-  // footnote time, the separation test, the end): System::run fuses the steps in between, and the
-  // tests below, done after every step before, would all have been false in between. Time is
-  // advanced here exactly as the engine advances it (t += dt per step), so the stops fall on the
-  // same steps. Only the wall-clock checkpoints and progress lines now wait for the next stop.
-  // The time-dependent tests after a step; everything else they read changes only at a sample.
+  // footnote time, the end): System::run fuses the steps in between, and the tests below, done
+  // after every step before, would all have been false in between. Time is advanced here exactly
+  // as the engine advances it (t += dt per step), so the stops fall on the same steps. Only the
+  // wall-clock checkpoints and progress lines wait for the next stop. The early ends are decided
+  // at samples.
   auto footnote_due = [&](double t) { return !st.footnote_done && t >= st.t_footnote; };
-  auto separation_armed = [&] {
-    return cfg.stop_when_separated && st.tracker.contacted() && st.t_last_between >= 0 && !st.rows.empty() &&
-           st.rows.back()[DDELTA] < 0 && st.rows.back()[NCB] == 0;
-  };
-  auto separated = [&](double t, bool armed) { return armed && t - st.t_last_between > kSeparatedFor; };
   auto steps_to_next_event = [&] {
     const int64_t k0 = sys.step_count();
     int64_t chunk = std::min(st.n_steps - k0, st.sample_every - k0 % st.sample_every);
     if (cfg.snapshot_every > 0) chunk = std::min(chunk, cfg.snapshot_every - k0 % cfg.snapshot_every);
-    const bool armed = separation_armed();
-    if (!st.footnote_done || armed) {
+    if (!st.footnote_done) {
       double t = sys.time();
       for (int64_t m = 1; m <= chunk; ++m) {
         t += sys.dt();
-        if (footnote_due(t) || separated(t, armed)) {
+        if (footnote_due(t)) {
           chunk = m;
           break;
         }
@@ -348,7 +413,8 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   while (sys.step_count() < st.n_steps) {
     if (stop_requested.load()) {
       checkpoint();
-      if (cfg.progress) fmt::print(stderr, "\ninterrupted at step {}: checkpoint written; rerun the same command to resume\n", sys.step_count());
+      line.finish();
+      if (cfg.progress) fmt::print(stderr, "interrupted at step {}: checkpoint written; rerun the same command to resume\n", sys.step_count());
       return RunStatus::Interrupted;
     }
     sys.run(steps_to_next_event());
@@ -365,23 +431,17 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
       st.f_gro_footnote = o.f_gro;
       st.n_largest_footnote = static_cast<int64_t>(o.n_largest);
     }
-    if (separated(sys.time(), separation_armed())) {
-      st.ended_early = true;
-      if (k % st.sample_every != 0) sample();
-      break;
-    }
+    if (st.ended_early) break;
     const auto now = std::chrono::steady_clock::now();
     if (std::chrono::duration<double>(now - t_last_ckpt).count() > cfg.checkpoint_every_s) checkpoint();
-    if (cfg.progress && std::chrono::duration<double>(now - t_last_progress).count() > (tty ? 1.0 : 30.0)) {
-      t_last_progress = now;
-      const double el = std::chrono::duration<double>(now - wall0).count();
-      const double rate = static_cast<double>(k - step0) / el;
-      fmt::print(stderr, "{}t = {:.4g} / {:.4g} us ({:.1f}%), {:.0f} steps/s, ETA {}{}", tty ? "\r" : "",
-                 sys.time() * mc.t_c_s * 1e6, st.t_end * mc.t_c_s * 1e6, 100.0 * k / st.n_steps, rate,
-                 eta_string((st.n_steps - k) / rate), tty ? "   " : "\n");
+    if (cfg.progress) {
+      const double rate = static_cast<double>(k - step0) / std::max(1e-9, line.elapsed_s());
+      line.update(fmt::format("t = {:.4g} / {:.4g} us ({:.1f}%), {:.0f} steps/s, ETA {}", sys.time() * mc.t_c_s * 1e6,
+                              st.t_end * mc.t_c_s * 1e6, 100.0 * k / st.n_steps, rate,
+                              format_duration((st.n_steps - k) / rate)));
     }
   }
-  if (cfg.progress && tty) fmt::print(stderr, "\n");
+  line.finish();
   write_mc_snapshot();
 
   // Final outputs.
@@ -479,6 +539,8 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
       {"t_end_s", st.t_end * ts},
       {"steps", sys.step_count()},
       {"ended_early", st.ended_early},
+      {"early_end", early_end_json(cfg.early_end, st, out, sys.step_count(), n1 + n2, ts)},
+      {"particle_steps", static_cast<double>(n1 + n2) * static_cast<double>(sys.step_count())},
       {"outcome", out.kind},
       {"f_gro", out.f_gro},
       {"n_largest", out.n_largest},

@@ -13,6 +13,12 @@
 
 namespace dustagg {
 
+// Off: run to t_end. On: stop at the first sample where a settle rule fires (collide/settle_rules).
+// Shadow: run to t_end and record when and with what outcome each rule would have stopped.
+enum class EarlyEnd { Off, On, Shadow };
+const char* to_string(EarlyEnd e);
+EarlyEnd early_end_from_string(const std::string& s);  // throws std::invalid_argument
+
 struct CollisionConfig {
   double v_imp_m_s = 1.0;
   uint64_t seed = 1;
@@ -25,7 +31,7 @@ struct CollisionConfig {
   int64_t sample_every = 0;        // steps between energetics samples; 0: ~2000 samples per run
   int64_t snapshot_every = 0;      // steps between extra .vtp snapshots; 0: none
   double checkpoint_every_s = 600; // wall seconds between checkpoints
-  bool stop_when_separated = false;  // end bouncing runs early (A2 option), off by default
+  EarlyEnd early_end = EarlyEnd::Off;  // settled-outcome early ends (docs/collisions.md)
   bool progress = true;
 };
 

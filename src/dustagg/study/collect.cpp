@@ -128,6 +128,15 @@ CollectReport collect_study(const StudySpec& spec, const std::string& dir) {
                        num(s, "ratios", "transition_efficiency"), num(s, "ratios", "stretching_dissipation_ratio"), run_dir);
     records.push_back(r);
     ++rep.collisions;
+    const double ps = s["monomers"]["body1"].get<double>() + s["monomers"]["body2"].get<double>();
+    rep.particle_steps += ps * s["steps"].get<double>();
+    if (s.contains("early_end") && s["early_end"].value("mode", "") == "shadow") {
+      const auto& e = s["early_end"];
+      ++rep.shadow_runs;
+      const bool stopped = !e["rule"].is_null();
+      rep.particle_steps_early_end += stopped ? e["particle_steps_at_stop"].get<double>() : ps * s["steps"].get<double>();
+      if (stopped && e["outcome_at_stop"] != e["outcome_at_t_end"]) ++rep.shadow_outcome_changes;
+    }
   }
   db.exec("COMMIT");
   write_text_atomically((fs::path(dir) / "results.csv").string(), csv.str());
@@ -136,6 +145,11 @@ CollectReport collect_study(const StudySpec& spec, const std::string& dir) {
   rep.results["code"] = code_json();
   rep.results["collisions_collected"] = rep.collisions;
   rep.results["collisions_missing"] = rep.missing;
+  rep.results["particle_steps"] = rep.particle_steps;
+  if (rep.shadow_runs > 0)
+    rep.results["shadow_early_end"] = {{"runs", rep.shadow_runs},
+                                       {"particle_steps_with_early_ends", rep.particle_steps_early_end},
+                                       {"outcomes_changed", rep.shadow_outcome_changes}};
   write_text_atomically((fs::path(dir) / "results.json").string(), rep.results.dump(2) + "\n");
   return rep;
 }

@@ -12,6 +12,10 @@ namespace dustagg {
 
 struct CollectReport {
   std::size_t collisions = 0, spheres = 0, missing = 0;
+  // Particle-steps (monomers x steps) of the collisions collected; in shadow mode also what they
+  // would have cost had each stopped where its settle rule fired (else at t_end).
+  double particle_steps = 0, particle_steps_early_end = 0;
+  std::size_t shadow_runs = 0, shadow_outcome_changes = 0;
   nlohmann::json results;  // what results.json holds
 };
 

@@ -81,6 +81,17 @@ struct Reader {
     }
     return out;
   }
+  std::string choice(const toml::table& t, const std::string& table, const std::string& key,
+                     const std::vector<std::string>& allowed, const std::string& def) const {
+    const toml::node* n = t.get(key);
+    if (!n) return def;
+    std::string all;
+    for (const auto& a : allowed) all += (all.empty() ? "" : ", ") + a;
+    if (!n->is_string()) throw InputError(where(table, key), "must be a string: one of " + all);
+    const std::string v = *n->value<std::string>();
+    for (const auto& a : allowed) if (v == a) return v;
+    throw InputError(where(table, key), "'" + v + "' is not one of " + all);
+  }
   bool flag(const toml::table& t, const std::string& table, const std::string& key, bool def) const {
     const toml::node* n = t.get(key);
     if (!n) return def;
@@ -136,7 +147,9 @@ StudySpec read_study_file(const std::string& path) {
   }
 
   const auto& g = r.sub(root, "grid", true);
-  r.check_keys(g, "grid", {"filling_factors", "radii_r1", "velocities_m_per_s", "velocity_count"});
+  r.check_keys(g, "grid", {"filling_factors", "radii_r1", "velocities_m_per_s", "velocity_count", "mode", "search_tolerance"});
+  s.grid_mode = r.choice(g, "grid", "mode", {"full", "search"}, "full");
+  s.search_tolerance = r.positive(g, "grid", "search_tolerance", s.search_tolerance);
   s.filling_factors = r.numbers(g, "grid", "filling_factors", true);
   if (s.filling_factors.empty()) throw InputError(r.where("grid", "filling_factors"), "empty grid");
   for (double phi : s.filling_factors)
@@ -170,10 +183,10 @@ StudySpec read_study_file(const std::string& path) {
   s.relax_fast = r.flag(p, "preparation", "relax_fast", false);
 
   const auto& c = r.sub(root, "collision", false);
-  r.check_keys(c, "collision", {"dt", "end_coefficient", "stop_when_separated", "snapshot_every"});
+  r.check_keys(c, "collision", {"dt", "end_coefficient", "early_end", "snapshot_every"});
   s.dt = r.positive(c, "collision", "dt", s.dt);
   s.end_coefficient = r.positive(c, "collision", "end_coefficient", s.end_coefficient);
-  s.stop_when_separated = r.flag(c, "collision", "stop_when_separated", false);
+  s.early_end = r.choice(c, "collision", "early_end", {"off", "on", "shadow"}, "on");
   s.snapshot_every = static_cast<int64_t>(r.number(c, "collision", "snapshot_every", 0));
 
   const auto& a = r.sub(root, "analysis", false);
@@ -211,7 +224,9 @@ nlohmann::json study_json(const StudySpec& s) {
           {"relax_fast", s.relax_fast},
           {"dt", s.dt},
           {"end_coefficient", s.end_coefficient},
-          {"stop_when_separated", s.stop_when_separated},
+          {"early_end", s.early_end},
+          {"grid_mode", s.grid_mode},
+          {"search_tolerance", s.search_tolerance},
           {"snapshot_every", s.snapshot_every},
           {"threshold", s.threshold},
           {"fit_v_max_m_per_s", s.fit_v_max_m_s},

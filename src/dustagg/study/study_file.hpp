@@ -20,13 +20,17 @@ struct StudySpec {
   std::vector<double> filling_factors;
   std::map<double, std::vector<double>> radii_r1;  // per filling factor
   std::vector<double> velocities_m_s;
+  // "full": every radius at every velocity; "search": per (phi, v), climb the radii (a ladder)
+  // and bisect the threshold to a relative width search_tolerance (study/search.hpp).
+  std::string grid_mode = "full";
+  double search_tolerance = 0.1;
   // preparation
   double strain_rate = 1e-5;  // 1/t_c
   bool relax_fast = false;     // shortened sphere relaxation (demo and tests only)
   // collisions
   double dt = 0.1;
   double end_coefficient = 6.4e3;
-  bool stop_when_separated = false;
+  std::string early_end = "on";  // collide --early-end: off, on or shadow (docs/collisions.md)
   int64_t snapshot_every = 0;
   // analysis and report
   double threshold = 0.5;

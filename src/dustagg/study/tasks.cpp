@@ -2,8 +2,17 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
 #include <stdexcept>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
+
+#include "dustagg/study/search.hpp"
 
 namespace fs = std::filesystem;
 
@@ -39,76 +48,143 @@ uint64_t mix(uint64_t a, uint64_t b) {
 }
 }  // namespace
 
-std::vector<StudyTask> plan_study(const StudySpec& s, const std::string& dir) {
-  const fs::path d(dir);
-  const std::string mat = material_path(dir);
-  std::vector<StudyTask> t;
-  std::vector<std::size_t> bcca_of(s.samples + 1), compress_of(s.samples + 1);
-  std::string phis;
-  for (double phi : s.filling_factors) phis += (phis.empty() ? "" : ",") + phi_tag(phi);
-  for (int k = 1; k <= s.samples; ++k) {
-    StudyTask b;
-    b.id = fmt::format("bcca_s{}", k);
-    b.stage = Stage::Bcca;
-    b.sample = k;
-    b.done_file = (d / "prep" / fmt::format("bcca_s{}.agg", k)).string();
-    b.args = {"bcca", "--file", mat, "--monomers", std::to_string(s.bcca_monomers), "--seed",
-              std::to_string(mix(s.seed, 1000 + k)), "-o", b.done_file};
-    bcca_of[k] = t.size();
-    t.push_back(b);
-  }
-  for (int k = 1; k <= s.samples; ++k) {
-    StudyTask c;
-    c.id = fmt::format("compress_s{}", k);
-    c.stage = Stage::Compress;
-    c.sample = k;
-    const std::string prefix = (d / "prep" / fmt::format("cell_s{}", k)).string();
-    // The last (largest) target is written last, so its existence means the pass finished.
-    c.done_file = fmt::format("{}_phi{}.agg", prefix, phi_tag(s.filling_factors.back()));
-    c.args = {"compress", t[bcca_of[k]].done_file, "--phi", phis, "--strain-rate", fmt::format("{}", s.strain_rate),
-              "-o", prefix};
-    c.deps = {bcca_of[k]};
-    compress_of[k] = t.size();
-    t.push_back(c);
-  }
-  std::vector<std::size_t> sphere_index;
-  for (double phi : s.filling_factors)
-    for (double R : s.radii_r1.at(phi))
-      for (int k = 1; k <= s.samples; ++k) {
-        StudyTask sp;
-        sp.id = fmt::format("sphere_phi{}_R{}_s{}", phi_tag(phi), R, k);
-        sp.stage = Stage::Sphere;
-        sp.phi = phi; sp.radius_r1 = R; sp.sample = k;
-        sp.done_file = (d / "prep" / (sp.id + ".agg")).string();
-        const std::string cell = (d / "prep" / fmt::format("cell_s{}_phi{}.agg", k, phi_tag(phi))).string();
-        sp.args = {"sphere", cell, "--radius", fmt::format("{}", R), "--seed",
-                   std::to_string(mix(s.seed, static_cast<uint64_t>(phi * 1e4) * 100000 + static_cast<uint64_t>(R * 10) * 10 + k)),
-                   "-o", sp.done_file};
-        if (s.relax_fast) sp.args.push_back("--relax-fast");
-        sp.deps = {compress_of[k]};
-        sphere_index.push_back(t.size());
-        t.push_back(sp);
-      }
-  for (std::size_t si : sphere_index) {
-    const StudyTask sp = t[si];
-    for (double v : s.velocities_m_s) {
+namespace {
+
+// The study's tasks in dependency order; spheres and collisions are added as the grid (or the
+// search) asks for them, each once.
+class Planner {
+ public:
+  Planner(const StudySpec& s, const std::string& dir) : s_(s), d_(dir) {}
+
+  void add_preparation() {
+    const std::string mat = material_path(d_.string());
+    std::string phis;
+    for (double phi : s_.filling_factors) phis += (phis.empty() ? "" : ",") + phi_tag(phi);
+    bcca_of_.assign(s_.samples + 1, 0);
+    compress_of_.assign(s_.samples + 1, 0);
+    for (int k = 1; k <= s_.samples; ++k) {
+      StudyTask b;
+      b.id = fmt::format("bcca_s{}", k);
+      b.stage = Stage::Bcca;
+      b.sample = k;
+      b.done_file = (d_ / "prep" / fmt::format("bcca_s{}.agg", k)).string();
+      b.args = {"bcca", "--file", mat, "--monomers", std::to_string(s_.bcca_monomers), "--seed",
+                std::to_string(mix(s_.seed, 1000 + k)), "-o", b.done_file};
+      bcca_of_[k] = t_.size();
+      t_.push_back(b);
+    }
+    for (int k = 1; k <= s_.samples; ++k) {
       StudyTask c;
-      c.id = fmt::format("collide_phi{}_R{}_s{}_v{:.3f}", phi_tag(sp.phi), sp.radius_r1, sp.sample, v);
-      c.stage = Stage::Collide;
-      c.phi = sp.phi; c.radius_r1 = sp.radius_r1; c.sample = sp.sample; c.v_m_s = v;
-      const std::string run = (d / "runs" / c.id.substr(8)).string();
-      c.done_file = (fs::path(run) / "summary.json").string();
-      // The orientation seed is per (phi, R, sample) and shared by all velocities (PHYSICS.md 7).
-      c.args = {"collide", sp.done_file, "--velocity", fmt::format("{}", v), "--seed",
-                std::to_string(mix(s.seed, 7 + static_cast<uint64_t>(sp.phi * 1e4) * 1000 + static_cast<uint64_t>(sp.radius_r1) * 10 + sp.sample)),
-                "--dt", fmt::format("{}", s.dt), "--end-coefficient", fmt::format("{}", s.end_coefficient), "-q", "-o", run};
-      if (s.stop_when_separated) c.args.push_back("--stop-when-separated");
-      if (s.snapshot_every > 0) { c.args.push_back("--snapshot-every"); c.args.push_back(std::to_string(s.snapshot_every)); }
-      c.deps = {si};
-      t.push_back(c);
+      c.id = fmt::format("compress_s{}", k);
+      c.stage = Stage::Compress;
+      c.sample = k;
+      const std::string prefix = (d_ / "prep" / fmt::format("cell_s{}", k)).string();
+      // The last (largest) target is written last, so its existence means the pass finished.
+      c.done_file = fmt::format("{}_phi{}.agg", prefix, phi_tag(s_.filling_factors.back()));
+      c.args = {"compress", t_[bcca_of_[k]].done_file, "--phi", phis, "--strain-rate", fmt::format("{}", s_.strain_rate),
+                "-o", prefix};
+      c.deps = {bcca_of_[k]};
+      compress_of_[k] = t_.size();
+      t_.push_back(c);
     }
   }
-  return t;
+
+  std::size_t sphere(double phi, double R, int k) {
+    const auto key = std::make_tuple(phi, R, k);
+    if (const auto it = sphere_of_.find(key); it != sphere_of_.end()) return it->second;
+    StudyTask sp;
+    sp.id = fmt::format("sphere_phi{}_R{}_s{}", phi_tag(phi), R, k);
+    sp.stage = Stage::Sphere;
+    sp.phi = phi; sp.radius_r1 = R; sp.sample = k;
+    sp.done_file = (d_ / "prep" / (sp.id + ".agg")).string();
+    const std::string cell = (d_ / "prep" / fmt::format("cell_s{}_phi{}.agg", k, phi_tag(phi))).string();
+    sp.args = {"sphere", cell, "--radius", fmt::format("{}", R), "--seed",
+               std::to_string(mix(s_.seed, static_cast<uint64_t>(phi * 1e4) * 100000 + tenths(R) * 10 + k)), "-o",
+               sp.done_file};
+    if (s_.relax_fast) sp.args.push_back("--relax-fast");
+    sp.deps = {compress_of_[k]};
+    sphere_of_[key] = t_.size();
+    t_.push_back(sp);
+    return t_.size() - 1;
+  }
+
+  void collision(std::size_t si, double v) {
+    const StudyTask sp = t_[si];
+    StudyTask c;
+    c.id = fmt::format("collide_phi{}_R{}_s{}_v{:.3f}", phi_tag(sp.phi), sp.radius_r1, sp.sample, v);
+    c.stage = Stage::Collide;
+    c.phi = sp.phi; c.radius_r1 = sp.radius_r1; c.sample = sp.sample; c.v_m_s = v;
+    const std::string run = (d_ / "runs" / c.id.substr(8)).string();
+    c.done_file = (fs::path(run) / "summary.json").string();
+    // The orientation seed is per (phi, R, sample) and shared by all velocities (PHYSICS.md 7).
+    c.args = {"collide", sp.done_file, "--velocity", fmt::format("{}", v), "--seed",
+              std::to_string(mix(s_.seed, 7 + static_cast<uint64_t>(sp.phi * 1e4) * 1000 +
+                                              static_cast<uint64_t>(sp.radius_r1) * 10 + sp.sample)),
+              "--dt", fmt::format("{}", s_.dt), "--end-coefficient", fmt::format("{}", s_.end_coefficient),
+              "--early-end", s_.early_end, "-q", "-o", run};
+    if (s_.snapshot_every > 0) { c.args.push_back("--snapshot-every"); c.args.push_back(std::to_string(s_.snapshot_every)); }
+    c.deps = {si};
+    t_.push_back(c);
+  }
+
+  // All samples of (phi, R, v), once; returns their mean f_gro when every one has finished.
+  std::optional<double> cell(double phi, double R, double v) {
+    double sum = 0;
+    bool complete = true;
+    for (int k = 1; k <= s_.samples; ++k) {
+      collision(sphere(phi, R, k), v);
+      const StudyTask& c = t_.back();
+      if (!task_done(c)) { complete = false; continue; }
+      std::ifstream in(c.done_file);
+      const auto j = nlohmann::json::parse(in, nullptr, false);
+      if (j.is_discarded() || !j.contains("f_gro")) { complete = false; continue; }
+      sum += j["f_gro"].get<double>();
+    }
+    if (!complete) return std::nullopt;
+    return sum / s_.samples;
+  }
+
+  std::vector<StudyTask> take() { return std::move(t_); }
+
+ private:
+  static uint64_t tenths(double R) { return static_cast<uint64_t>(std::llround(R * 10)); }
+  const StudySpec& s_;
+  fs::path d_;
+  std::vector<StudyTask> t_;
+  std::vector<std::size_t> bcca_of_, compress_of_;
+  std::map<std::tuple<double, double, int>, std::size_t> sphere_of_;
+};
+
+}  // namespace
+
+std::vector<StudyTask> plan_study(const StudySpec& s, const std::string& dir) {
+  Planner p(s, dir);
+  p.add_preparation();
+  if (s.grid_mode != "search") {
+    // Spheres first (all velocities share them), then every collision.
+    std::vector<std::size_t> spheres;
+    for (double phi : s.filling_factors)
+      for (double R : s.radii_r1.at(phi))
+        for (int k = 1; k <= s.samples; ++k) spheres.push_back(p.sphere(phi, R, k));
+    for (std::size_t si : spheres)
+      for (double v : s.velocities_m_s) p.collision(si, v);
+    return p.take();
+  }
+  // Search: each column's finished cells, then the one it asks for next (if any). A study is
+  // run in rounds (cmd_study): each round's plan holds what the results so far ask for.
+  study::SearchOptions so;
+  so.f_threshold = s.threshold;
+  so.tolerance = s.search_tolerance;
+  for (double phi : s.filling_factors)
+    for (double v : s.velocities_m_s) {
+      std::map<double, double> known;
+      while (const auto R = study::next_search_radius(s.radii_r1.at(phi), known, so)) {
+        const auto f = p.cell(phi, *R, v);
+        if (!f) break;
+        known[*R] = *f;
+      }
+    }
+  return p.take();
 }
 
 bool task_done(const StudyTask& t) { return fs::exists(t.done_file); }

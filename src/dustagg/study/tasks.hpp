@@ -2,6 +2,9 @@
 // A study as a list of tasks, each one dustagg command with its outputs: the BCCA samples, their
 // compression, the cut and relaxed spheres, and every collision. A task is done when its final
 // output exists (every command writes atomically), so rerunning a study skips what is finished.
+// A threshold search ([grid] mode = "search") is planned from the results so far: the finished
+// cells of each (phi, v) column and the next one its search asks for (study/search.hpp), so a
+// study is run in rounds until a plan has nothing left to do.
 #include <string>
 #include <vector>
 

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "dustagg/build/compress.hpp"
 #include "dustagg/build/random.hpp"
 
 namespace dustagg::study {
@@ -129,7 +130,9 @@ double pressure_scale_Pa(const Material& m) {
 
 double P_comp_Pa(double phi, double pressure_scale) {
   if (!(phi > 0 && phi < phi_max())) throw std::invalid_argument("P_comp_Pa: phi must lie in (0, phi_max)");
-  return pressure_scale * std::pow(1.0 / phi - 1.0 / phi_max(), -3.0);
+  // The formula lives with the compression that measures against it (build/compress.hpp); with
+  // r1 = 1 its E_roll / r1^3 is the pressure scale itself.
+  return compressive_strength(phi, pressure_scale, 1.0);
 }
 
 double PhiPowerLaw::m_v1_kg(double phi) const { return std::pow(10.0, c_log10_kg + k * std::log10(phi)); }

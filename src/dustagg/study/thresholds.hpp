@@ -92,7 +92,8 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 double phi_max();
 // E_roll / r1^3 with E_roll = 6 pi^2 gamma r1 xi_crit (A25): 4.73741e5 Pa for ice.
 double pressure_scale_Pa(const Material& m);
-// Tatsuuma et al. 2023: P_comp = (E_roll/r1^3) (1/phi - 1/phi_max)^-3 (PHYSICS.md 6.4).
+// Tatsuuma et al. 2023 (PHYSICS.md 6.4), from the pressure scale E_roll / r1^3: the formula is
+// build/compress.hpp compressive_strength, the one definition.
 double P_comp_Pa(double phi, double pressure_scale_Pa);
 
 struct PhiPoint {
