@@ -14,6 +14,7 @@
 #include "dustagg/collide/energetics.hpp"
 #include "dustagg/collide/outcome.hpp"
 #include "dustagg/collide/phases.hpp"
+#include "dustagg/collide/run_summary.hpp"
 #include "dustagg/collide/settle_rules.hpp"
 #include "dustagg/collide/two_body.hpp"
 #include "dustagg/engine/checkpoint.hpp"
@@ -32,7 +33,7 @@ namespace {
 constexpr const char* kCheckpointMagic = "DUSTAGG-COLLISION-CHECKPOINT-1\n";
 
 // Time-series columns, code units in memory; converted to SI when written.
-enum Col { T, DELTA, DDELTA, KAGG, UN, EKIN, EEL, EDIS, EDN, EDS, EDR, EDT, ECREATE, ETOT, NC, NCB, FGRO, NCOL };
+using namespace col;
 
 // What a settle rule concluded where it fired: the outcome measured at that sample.
 struct SettleRecord {
@@ -53,7 +54,7 @@ struct RunState {
   double t_end = 0, t_footnote = 0;
   int64_t n_steps = 0, sample_every = 1;
   double K_ini = 0, U0 = 0, E0 = 0;
-  std::vector<std::array<double, NCOL>> rows;
+  std::vector<SeriesRow> rows;
   PhaseTracker tracker;
   bool footnote_done = false;
   double f_gro_footnote = 0;
@@ -139,7 +140,7 @@ bool read_checkpoint(const std::string& path, nlohmann::json& identity, RunState
   identity = j.at("identity");
   st.t_end = j.at("t_end"); st.t_footnote = j.at("t_footnote"); st.n_steps = j.at("n_steps");
   st.sample_every = j.at("sample_every"); st.K_ini = j.at("K_ini"); st.U0 = j.at("U0"); st.E0 = j.at("E0");
-  st.rows = j.at("rows").get<std::vector<std::array<double, NCOL>>>();
+  st.rows = j.at("rows").get<std::vector<SeriesRow>>();
   st.tracker = tracker_from(j.at("tracker"));
   st.footnote_done = j.at("footnote_done"); st.f_gro_footnote = j.at("f_gro_footnote");
   st.n_largest_footnote = j.at("n_largest_footnote");
@@ -184,10 +185,6 @@ void add_phase_arrays(std::vector<ScalarArray>& out, const std::string& phase, c
   out.push_back(n); out.push_back(s); out.push_back(r); out.push_back(t); out.push_back(dom);
 }
 
-std::size_t row_at(const std::vector<std::array<double, NCOL>>& rows, double t) {
-  for (std::size_t k = 0; k < rows.size(); ++k) if (rows[k][T] >= t) return k;
-  return rows.empty() ? 0 : rows.size() - 1;
-}
 
 void write_timeseries(const std::string& path, const RunState& st, const MaterialConstants& c) {
   const double E = c.E_unit_J, Lm = c.delta_c_m, V = c.v_unit_m_s, ts = c.t_c_s;
@@ -344,7 +341,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   auto sample = [&] {
     ScopedTimer timer(sys.timers().analysis);
     const EnergySample s = sample_energetics(sys, bm);
-    std::array<double, NCOL> r{};
+    SeriesRow r{};
     r[T] = s.t; r[DELTA] = s.delta_agg; r[DDELTA] = s.ddelta_agg; r[KAGG] = s.K_agg; r[UN] = s.U_normal;
     r[EKIN] = s.books.kinetic(); r[EEL] = s.books.elastic.total(); r[EDIS] = s.books.dissipated.total();
     r[EDN] = s.books.dissipated.normal; r[EDS] = s.books.dissipated.slide; r[EDR] = s.books.dissipated.roll;
@@ -487,38 +484,9 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
 
   const EnergyBooks bend = sys.energy();
   const double E = mc.E_unit_J, ts = mc.t_c_s, K = st.K_ini;
-  nlohmann::json phases = nlohmann::json::object();
-  nlohmann::json ratios = nlohmann::json::object();
-  nlohmann::json fractions = nlohmann::json::object();
-  if (have_phases) {
-    const auto& tr = st.tracker;
-    const double t_K = tr.t_K_ >= 0 ? tr.t_K_ : tr.t_mc_;
-    const double t_ret = tr.t_ret_ >= 0 ? tr.t_ret_ : sys.time();
-    const auto& r_contact = st.rows[row_at(st.rows, tr.t_contact_)];
-    const auto& r_mc = st.rows[row_at(st.rows, tr.t_mc_)];
-    const auto& r_K = st.rows[row_at(st.rows, t_K)];
-    const auto& r_ret = st.rows[row_at(st.rows, t_ret)];
-    const auto& r_end = st.rows.back();
-    phases = {{"t_contact_s", tr.t_contact_ * ts}, {"t_max_compression_s", tr.t_mc_ * ts},
-              {"t_max_K_after_s", tr.t_K_ >= 0 ? nlohmann::json(tr.t_K_ * ts) : nlohmann::json(nullptr)},
-              {"t_return_s", tr.t_ret_ >= 0 ? nlohmann::json(tr.t_ret_ * ts) : nlohmann::json(nullptr)},
-              {"t_end_s", sys.time() * ts}};
-    const double dU_max = r_mc[UN] - st.U0;
-    ratios = {{"Delta_U_max_J", dU_max * E},
-              {"K_pull_max_J", tr.K_max_ >= 0 ? tr.K_max_ * E : 0.0},
-              {"compression_efficiency", dU_max / K},
-              {"transition_efficiency", tr.K_max_ >= 0 && dU_max != 0 ? tr.K_max_ / dU_max : 0.0},
-              {"stretching_dissipation_ratio", dU_max != 0 ? (r_ret[EDIS] - r_mc[EDIS]) / dU_max : 0.0},
-              {"U_bind_at_max_compression_J", r_mc[NCB] * mc.E_break * E},
-              {"contacts_between_at_max_compression", static_cast<int64_t>(r_mc[NCB])}};
-    auto phase_fracs = [&](const std::array<double, NCOL>& a, const std::array<double, NCOL>& b) {
-      return nlohmann::json{{"normal", (b[EDN] - a[EDN]) / K}, {"slide", (b[EDS] - a[EDS]) / K},
-                            {"roll", (b[EDR] - a[EDR]) / K}, {"twist", (b[EDT] - a[EDT]) / K},
-                            {"total", (b[EDIS] - a[EDIS]) / K}};
-    };
-    fractions = {{"compression", phase_fracs(r_contact, r_mc)}, {"transition", phase_fracs(r_mc, r_K)},
-                 {"stretching", phase_fracs(r_K, r_end)}, {"whole_run", phase_fracs(st.rows.front(), r_end)}};
-  }
+  PhaseSummaryInput psi;
+  psi.K_ini = K; psi.U0 = st.U0; psi.E_break = mc.E_break; psi.t_now = sys.time(); psi.E_unit_J = E; psi.t_c_s = ts;
+  const PhaseSummary ps = phase_summary(st.rows, st.tracker, psi);
   nlohmann::json hist = nlohmann::json::array();
   for (const auto& [size, count] : out.size_histogram) hist.push_back({{"monomers", size}, {"clusters", count}});
   const double wall = st.wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -555,9 +523,9 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
       {"energy_final_J", {{"kinetic", bend.kinetic() * E}, {"elastic", bend.elastic.total() * E},
                           {"dissipated_normal", bend.dissipated.normal * E}, {"dissipated_slide", bend.dissipated.slide * E},
                           {"dissipated_roll", bend.dissipated.roll * E}, {"dissipated_twist", bend.dissipated.twist * E}}},
-      {"phases", phases},
-      {"ratios", ratios},
-      {"dissipation_fractions_of_K_ini", fractions},
+      {"phases", ps.phases},
+      {"ratios", ps.ratios},
+      {"dissipation_fractions_of_K_ini", ps.fractions},
       {"wall_s", wall},
       {"particle_steps_per_s", static_cast<double>(n1 + n2) * static_cast<double>(sys.step_count() - step0) /
                                    std::max(1e-9, wall - st.wall_s)},
