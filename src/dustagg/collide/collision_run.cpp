@@ -238,18 +238,16 @@ nlohmann::json early_end_json(EarlyEnd mode, const RunState& st, const Outcome& 
 
 }  // namespace
 
-const char* to_string(EarlyEnd e) {
-  switch (e) {
-    case EarlyEnd::Off: return "off";
-    case EarlyEnd::On: return "on";
-    case EarlyEnd::Shadow: return "shadow";
-  }
-  return "?";
-}
+namespace {
+// The modes' names, in the enum's order (the CLI's and the study file's spelling).
+constexpr std::array<const char*, 3> kEarlyEndNames{"off", "on", "shadow"};
+}  // namespace
+
+const char* to_string(EarlyEnd e) { return kEarlyEndNames.at(static_cast<std::size_t>(e)); }
 
 EarlyEnd early_end_from_string(const std::string& s) {
-  for (EarlyEnd e : {EarlyEnd::Off, EarlyEnd::On, EarlyEnd::Shadow})
-    if (s == to_string(e)) return e;
+  for (std::size_t k = 0; k < kEarlyEndNames.size(); ++k)
+    if (s == kEarlyEndNames[k]) return static_cast<EarlyEnd>(k);
   throw std::invalid_argument("'" + s + "' is not off, on or shadow");
 }
 
