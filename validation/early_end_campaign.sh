@@ -6,33 +6,23 @@
 # needed, and the particle-steps it saves. Exits 1 if any early outcome differs from t_end's.
 # Not part of the test suite.
 #
-#   validation/early_end_campaign.sh [--study FILE] [-o DIR] [--jobs N] [--table-only] [--bin PATH]
+#   validation/early_end_campaign.sh [STUDY.toml [DIR]]      (environment: JOBS=2, TABLE_ONLY=1, BIN=PATH)
 #
-# --study: the campaign's study file. The default, studies/early_end_campaign.toml, is the full
+# STUDY.toml: the campaign's study file. The default, studies/early_end_campaign.toml, is the full
 # campaign (16384-monomer BCCA cells at phi 0.45 and 0.5, 96 collisions at 3.2-20 m/s, 4 samples):
 # its preparation alone takes days on 2 cores (docs/preparation.md); on a cluster prepare it with
 # `dustagg study slurm` first. studies/early_end_small.toml is the small campaign of
-# docs/collisions.md (1024-monomer cells, ~20 min on 2 cores).
-# Restartable: the study skips finished tasks and resumes interrupted collisions; --table-only
+# docs/collisions.md (1024-monomer cells). DIR: the study directory (early-end-campaign).
+# Restartable: the study skips finished tasks and resumes interrupted collisions; TABLE_ONLY=1
 # prints the table of what has finished.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-bin=$here/build/bin/dustagg
-study=$here/studies/early_end_campaign.toml
-out=early-end-campaign
-jobs=2
-table_only=0
-while [[ $# -gt 0 ]]; do
-  case $1 in
-    --study) study=$2; shift 2 ;;
-    -o) out=$2; shift 2 ;;
-    --jobs) jobs=$2; shift 2 ;;
-    --table-only) table_only=1; shift ;;
-    --bin) bin=$2; shift 2 ;;
-    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
-    *) echo "early_end_campaign.sh: error: unknown argument $1" >&2; exit 2 ;;
-  esac
-done
+bin=${BIN:-$here/build/bin/dustagg}
+study=${1:-$here/studies/early_end_campaign.toml}
+out=${2:-early-end-campaign}
+jobs=${JOBS:-2}
+table_only=${TABLE_ONLY:-0}
+[[ $study == -h || $study == --help ]] && { sed -n '2,18p' "$0"; exit 0; }
 [[ -x $bin ]] || { echo "early_end_campaign.sh: error: no dustagg at $bin (build first)" >&2; exit 2; }
 grep -Eq '^early_end *= *"shadow"' "$study" || { echo "early_end_campaign.sh: error: $study: the campaign needs [collision] early_end = \"shadow\"" >&2; exit 2; }
 if [[ $table_only -eq 0 ]]; then

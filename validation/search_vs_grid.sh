@@ -7,27 +7,18 @@
 # against the grid's with its bootstrap interval) and the particle-steps each spent (as counted
 # by `study collect`). Not part of the test suite.
 #
-#   validation/search_vs_grid.sh GRID_STUDY.toml [-o DIR] [--jobs N] [--bin PATH]
+#   validation/search_vs_grid.sh GRID_STUDY.toml [DIR]      (environment: JOBS=2, BIN=PATH)
 #
-# DIR/grid is the grid study, DIR/search the search. Restartable (both are studies). With the
-# small campaign: validation/search_vs_grid.sh studies/early_end_small.toml -o DIR, where
-# DIR/grid may be the directory validation/early_end_campaign.sh made.
+# DIR (search-vs-grid): DIR/grid is the grid study, DIR/search the search. Restartable (both are
+# studies). With the small campaign: validation/search_vs_grid.sh studies/early_end_small.toml DIR,
+# where DIR/grid may be (a copy of) the directory validation/early_end_campaign.sh made.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-bin=$here/build/bin/dustagg
-out=search-vs-grid
-jobs=2
-grid=""
-while [[ $# -gt 0 ]]; do
-  case $1 in
-    -o) out=$2; shift 2 ;;
-    --jobs) jobs=$2; shift 2 ;;
-    --bin) bin=$2; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
-    -*) echo "search_vs_grid.sh: error: unknown option $1" >&2; exit 2 ;;
-    *) grid=$1; shift ;;
-  esac
-done
+bin=${BIN:-$here/build/bin/dustagg}
+grid=${1:-}
+out=${2:-search-vs-grid}
+jobs=${JOBS:-2}
+[[ $grid == -h || $grid == --help ]] && { sed -n '2,15p' "$0"; exit 0; }
 [[ -n $grid && -f $grid ]] || { echo "search_vs_grid.sh: error: give the grid's study file" >&2; exit 2; }
 grep -q '^mode *=' "$grid" && { echo "search_vs_grid.sh: error: $grid: sets [grid] mode already" >&2; exit 2; }
 mkdir -p "$out"
