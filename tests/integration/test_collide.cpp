@@ -11,6 +11,8 @@
 #include <sstream>
 #include <thread>
 
+#include <unistd.h>
+
 #include "dustagg/build/cpe.hpp"
 #include "dustagg/collide/collision_run.hpp"
 
@@ -19,8 +21,11 @@ using namespace dustagg;
 
 namespace {
 
+// Per process: concurrent test runs (other checkouts on the same machine) must not share files.
+fs::path test_root() { return fs::temp_directory_path() / ("dustagg-test-collide-" + std::to_string(::getpid())); }
+
 std::string make_sphere_file(const std::string& name, double radius, double phi, uint64_t seed) {
-  const fs::path dir = fs::temp_directory_path() / "dustagg-test-collide";
+  const fs::path dir = test_root();
   fs::create_directories(dir);
   const std::string path = (dir / name).string();
   AggregateFile f;
@@ -47,7 +52,7 @@ nlohmann::json physics_of(nlohmann::json s) {
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / "dustagg-test-collide" / name;
+  const fs::path d = test_root() / name;
   fs::remove_all(d);
   return d;
 }
