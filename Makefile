@@ -1,7 +1,8 @@
 # Two commands do all the set-up on a fresh Debian 12 machine: `make demo` and `make test`.
 DEB_PACKAGES := build-essential cmake pkg-config git libcli11-dev libtomlplusplus-dev nlohmann-json3-dev \
                 libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin \
-                python3 python3-numpy python3-matplotlib
+                python3 python3-numpy python3-matplotlib \
+                python3-dev pybind11-dev python3-pandas python3-pytest python3-vtk9 xvfb xauth
 BIN := build/bin/dustagg
 JOBS ?= 2
 

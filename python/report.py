@@ -23,6 +23,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import dustagg_io  # noqa: E402
+import report_pictures  # noqa: E402
 
 PHI_MAX = math.sqrt(2) * math.pi / 6
 
@@ -378,11 +379,13 @@ def main(argv):
     bound_only = not results.get("m_v1_g") and bool(results.get("m_v1_lower_g"))
     name, disk = fig_disk(out, bound_only)
     figs.append((name, "Disk application: collision velocity of equal-sized aggregates against v_bounce(R)."))
+    # The pictures (report_pictures.py): a title each, and a caption naming the runs drawn.
+    pictures = report_pictures.all_pictures(d, out, study, results)
     runs = rows(db, "SELECT COUNT(*) n, SUM(outcome='stick') s, SUM(outcome='bounce') b, SUM(outcome='fragment') f, "
                     "MAX(energy_error_rel) e FROM collisions")[0]
     h = [f"<html><head><meta charset='utf-8'><title>dustagg study {html.escape(study['name'])}</title>",
          "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}td,th{border:1px solid #ccc;padding:3px 8px}"
-         "table{border-collapse:collapse}img{max-width:100%}</style></head><body>",
+         "table{border-collapse:collapse}img{max-width:100%}figure{margin:1em 0 2em}figcaption{font-size:90%;color:#333}</style></head><body>",
          f"<h1>Study {html.escape(study['name'])}</h1>",
          f"<p>{runs['n']} collisions: {runs['s']} stick, {runs['b']} bounce, {runs['f']} fragment; worst energy error "
          f"{(runs['e'] or 0):.2e} of K_ini. Code {html.escape(json.dumps(results.get('code')))}.</p>",
@@ -417,6 +420,9 @@ def main(argv):
         h.append("</table>")
     for name, cap in figs:
         h.append(f"<h2>{html.escape(cap)}</h2><img src='report/{name}' alt='{html.escape(cap)}'>")
+    h.append("<h2>Pictures of the collisions and the spheres</h2>")
+    for name, cap in pictures:
+        h.append(f"<figure><img src='report/{name}' alt='{html.escape(cap)}'><figcaption>{html.escape(cap)}</figcaption></figure>")
     h.append("</body></html>")
     index = os.path.join(d, "index.html")
     tmp = index + ".tmp"

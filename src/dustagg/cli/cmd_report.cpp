@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "dustagg/cli/commands.hpp"
+#include "dustagg/cli/python_run.hpp"
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/study/collect.hpp"
 #include "dustagg/study/runner.hpp"
@@ -17,11 +18,6 @@ namespace fs = std::filesystem;
 namespace dustagg::cli {
 
 namespace {
-std::string python_dir() {
-  if (const char* p = std::getenv("DUSTAGG_PYTHON_DIR")) return p;
-  return DUSTAGG_PYTHON_DIR;
-}
-
 int run_shell(const std::string& cmd) {
   const int rc = std::system(cmd.c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : 1;
@@ -63,9 +59,7 @@ void add_report_command(CLI::App& app) {
       c += " > " + quote(disk_json.string() + ".tmp") + " && mv " + quote(disk_json.string() + ".tmp") + " " + quote(disk_json.string());
       if (run_shell(c) != 0) fmt::print(stderr, "dustagg: warning: the disk application failed; its figure will say so\n");
     }
-    const std::string py = "/usr/bin/python3";
-    if (!fs::exists(py)) throw InputError(py, "not found: install python3-matplotlib (apt-get install python3-matplotlib)");
-    const int rc = run_shell(quote(py) + " " + quote((fs::path(python_dir()) / "report.py").string()) + " " + quote(*dir));
+    const int rc = run_python({(fs::path(python_dir()) / "report.py").string(), *dir});
     if (rc != 0) throw InputError("report.py", fmt::format("failed (exit {}); is python3-matplotlib installed?", rc));
   });
 }

@@ -20,5 +20,6 @@ void add_collide_command(CLI::App& app);
 void add_study_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_disk_command(CLI::App& app);
+void add_render_command(CLI::App& app);  // cmd_render.cpp (issue 18)
 
 }  // namespace dustagg::cli

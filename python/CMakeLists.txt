@@ -1,0 +1,40 @@
+# The dustagg Python package, put together in build/python so that
+#   PYTHONPATH=build/python python3 -c 'import dustagg'
+# works without installing anything: the package's modules and the .agg reader copied from
+# python/, and the pybind11 bindings of the collision (dustagg/_core) built beside them.
+set(DUSTAGG_PYTHON_OUT ${CMAKE_BINARY_DIR}/python)
+file(GLOB _py_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+     ${CMAKE_CURRENT_SOURCE_DIR}/dustagg/*.py)
+set(_py_outputs "")
+foreach(rel ${_py_sources} dustagg_io.py)
+  add_custom_command(OUTPUT ${DUSTAGG_PYTHON_OUT}/${rel}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${rel} ${DUSTAGG_PYTHON_OUT}/${rel}
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${rel})
+  list(APPEND _py_outputs ${DUSTAGG_PYTHON_OUT}/${rel})
+endforeach()
+add_custom_target(dustagg_python ALL DEPENDS ${_py_outputs})
+
+# Debian's python3 (the one whose python3-numpy, -pandas, -matplotlib, -vtk9 the package uses).
+set(Python_EXECUTABLE /usr/bin/python3)
+find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+# The bindings link the core library into a shared module, so the core is compiled as
+# position-independent code; -fno-semantic-interposition keeps GCC inlining across its
+# functions as in an executable. Neither changes a floating-point operation (same bits: the
+# bench state hash is unchanged).
+set_target_properties(dustagg_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(dustagg_core PRIVATE -fno-semantic-interposition)
+pybind11_add_module(dustagg_python_core MODULE bindings/core_module.cpp)
+target_link_libraries(dustagg_python_core PRIVATE dustagg_core)
+set_target_properties(dustagg_python_core PROPERTIES OUTPUT_NAME _core
+                      LIBRARY_OUTPUT_DIRECTORY ${DUSTAGG_PYTHON_OUT}/dustagg)
+add_dependencies(dustagg_python_core dustagg_python)
+
+if(DUSTAGG_BUILD_TESTS)
+  # pytest over tests/python (the package from build/python, the program from build/bin).
+  add_test(NAME python.pytest
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${DUSTAGG_PYTHON_OUT} DUSTAGG_BIN=$<TARGET_FILE:dustagg>
+                   DUSTAGG_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+  set_tests_properties(python.pytest PROPERTIES LABELS integration TIMEOUT 600)
+endif()
