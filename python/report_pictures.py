@@ -9,7 +9,6 @@ import os
 import sqlite3
 import subprocess
 
-
 from dustagg import figures, files, spheres
 from dustagg.figures import plt
 

@@ -41,6 +41,9 @@ def _draw(scene):
     mapper.ScalarVisibilityOn()
     actor = vtk.vtkActor()
     actor.SetMapper(mapper)
+    # Some ambient light so that the spheres' rims keep their colour (body or coordination).
+    actor.GetProperty().SetAmbient(0.25)
+    actor.GetProperty().SetDiffuse(0.8)
     actor.GetProperty().SetSpecular(0.25)
     actor.GetProperty().SetSpecularPower(20)
     ren = vtk.vtkRenderer()
@@ -60,7 +63,7 @@ def _draw(scene):
         cam.SetViewUp(0, 1, 0)
     cam.SetFocalPoint(*c)
     ren.ResetCamera()
-    cam.Zoom(float(scene.get("zoom", 1.25)))
+    cam.Zoom(float(scene.get("zoom", 1.45)))
     win.Render()
     grab = vtk.vtkWindowToImageFilter()
     grab.SetInput(win)
