@@ -9,7 +9,7 @@ import os
 import sqlite3
 import subprocess
 
-from dustagg import figures, files, spheres
+from dustagg import figures, files
 from dustagg.figures import plt
 
 
@@ -67,17 +67,11 @@ def fig_views(d, out, key, runs):
     if not runs:
         return _no_runs(out, name, "no collisions collected: no snapshots")
     n = len(runs)
-    scenes, labels = [], []
-    for v, outcome, run in runs:
-        times = run.snapshot_times()
-        for s in files.Run.SNAPSHOTS:
-            snap = run.snapshot(s)
-            scenes.append(figures.scene(snap.points, figures.body_rgb(snap.body), figures.run_r1(run), size=(560, 420)))
-            labels.append(f"v = {v:.3g} m/s ({outcome}): {figures.snapshot_label(run, s, times)}")
-    images = spheres.render(scenes)
     fig, axes = plt.subplots(n, 3, figsize=(15, 3.9 * n), squeeze=False)
-    for ax, im, lab in zip(axes.flat, images, labels):
-        figures.show_image(ax, im, lab)
+    for row, (v, outcome, run) in zip(axes, runs):
+        figures.collision_snapshots(run, [], row)
+        for ax in row:
+            ax.set_title(f"v = {v:.3g} m/s ({outcome}): " + ax.get_title().split(": rendered")[0], fontsize=9)
     fig.tight_layout()
     figures.save(fig, os.path.join(out, name))
     return name, (f"Rendered views of the same snapshots (VTK offscreen rendering, monomers as lit spheres "

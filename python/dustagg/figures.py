@@ -81,17 +81,25 @@ def snapshot_label(run, name, times):
 
 def collision_snapshots(run, axes_slab, axes_view, names=files.Run.SNAPSHOTS):
     """Initial, maximum-compression and final snapshots of a run: cross-sections (axes_slab) and
-    rendered sphere views (axes_view; None to skip), monomers coloured by body."""
+    rendered sphere views (axes_view; None to skip), monomers coloured by body. A run whose
+    bodies never touched has no maximum-compression snapshot: its panels say so."""
     times = run.snapshot_times()
     r1 = run_r1(run)
-    snaps = {n: run.snapshot(n) for n in names}
+    have = [n for n in names if os.path.exists(run.snapshot_path(n))]
+    snaps = {n: run.snapshot(n) for n in have}
     for ax, n in zip(axes_slab, names):
-        s = snaps[n]
-        slab(ax, s.points, r1, body_rgb(s.body), title=f"{snapshot_label(run, n, times)}: slab |z| < r1")
+        if n not in snaps:
+            ax.text(0.5, 0.5, f"no {SNAPSHOT_TITLES.get(n, n)} snapshot\n(the bodies never touched)", ha="center",
+                    transform=ax.transAxes)
+            continue
+        slab(ax, snaps[n].points, r1, body_rgb(snaps[n].body), title=f"{snapshot_label(run, n, times)}: slab |z| < r1")
     if axes_view is not None:
-        images = spheres.render([scene(snaps[n].points, body_rgb(snaps[n].body), r1) for n in names])
-        for ax, n, im in zip(axes_view, names, images):
-            show_image(ax, im, f"{snapshot_label(run, n, times)}: rendered (VTK), view along -z")
+        images = dict(zip(have, spheres.render([scene(snaps[n].points, body_rgb(snaps[n].body), r1) for n in have])))
+        for ax, n in zip(axes_view, names):
+            if n in images:
+                show_image(ax, images[n], f"{snapshot_label(run, n, times)}: rendered (VTK), view along -z")
+            else:
+                ax.set_axis_off()
 
 
 def body_legend(ax):

@@ -1,13 +1,14 @@
 """The pictures: what they are drawn from (checked against the run's own books) and that they
 are written as real PNG images."""
 import os
+import shutil
 import subprocess
 
 import numpy as np
 import pytest
 
 import dustagg
-from dustagg import figures, render
+from dustagg import figures
 from dustagg.figures import plt
 from conftest import dustagg_bin
 
@@ -43,25 +44,42 @@ def test_slab_draws_the_monomers_cut_by_the_plane(sphere):
     assert n == int(np.sum(np.abs(x[:, 2] - x[:, 2].mean()) < r1)) and n > 0
 
 
-@pytest.mark.parametrize("what", ["run", "agg"])
-def test_render_writes_png(what, cli_run, sphere, tmp_path):
-    out = str(tmp_path / f"{what}.png")
-    src = cli_run if what == "run" else sphere
-    assert render.main([src, "-o", out]) == 0
-    with open(out, "rb") as f:
-        assert f.read(8) == PNG
-    assert os.path.getsize(out) > 20000
-    assert not os.path.exists(out + ".tmp.png")
+def _bad_inputs(tmp_path, run_dir, agg):
+    (tmp_path / "empty").mkdir()
+    (tmp_path / "partial").mkdir()
+    shutil.copy(os.path.join(run_dir, "summary.json"), tmp_path / "partial")
+    (tmp_path / "bad.agg").write_bytes(b"not an aggregate")
+    with open(agg, "rb") as f:
+        (tmp_path / "short.agg").write_bytes(f.read(100))
+    png = str(tmp_path / "x.png")
+    return [("missing run", [str(tmp_path / "nothing"), "-o", png], "nothing: does not exist"),
+            ("folder that is not a run", [str(tmp_path / "empty"), "-o", png], "empty: is not a finished collision run"),
+            ("run without snapshots", [str(tmp_path / "partial"), "-o", png], "partial: has no collision.pvd"),
+            ("not an aggregate", [str(tmp_path / "bad.agg"), "-o", png], "bad.agg"),
+            ("truncated aggregate", [str(tmp_path / "short.agg"), "-o", png], "short.agg"),
+            ("not a png", [run_dir, "-o", str(tmp_path / "x.svg")], "x.svg: the picture is written as PNG"),
+            ("no folder for the output", [run_dir, "-o", str(tmp_path / "no" / "x.png")], "its directory does not exist")]
 
 
-def test_cli_render_refuses_bad_input(tmp_path, cli_run):
-    for args, what in (([str(tmp_path / "nothing")], "does not exist"),
-                       ([str(tmp_path)], "not a finished collision run"),
-                       ([cli_run, "--output", str(tmp_path / "x.jpg")], "PNG")):
-        if "--output" not in args:
-            args = args + ["-o", str(tmp_path / "x.png")]
+def test_cli_render_refuses_bad_input(tmp_path, cli_run, sphere):
+    """Bad input: exit status 2, one line `dustagg: error: WHAT: WHY`, nothing written."""
+    for name, args, why in _bad_inputs(tmp_path, cli_run, sphere):
         r = subprocess.run([dustagg_bin(), "render"] + args, capture_output=True, text=True)
-        assert r.returncode == 2, r.stderr
-        assert r.stderr.startswith("dustagg: error:") and len(r.stderr.strip().splitlines()) == 1, r.stderr
-        assert what in r.stderr
-    assert not os.path.exists(tmp_path / "x.png")
+        assert r.returncode == 2, (name, r.stderr)
+        assert r.stderr.startswith("dustagg: error: ") and len(r.stderr.strip().splitlines()) == 1, (name, r.stderr)
+        assert why in r.stderr, (name, r.stderr)
+    assert not os.path.exists(tmp_path / "x.png") and not os.path.exists(tmp_path / "x.svg")
+
+
+def test_cli_render_draws_and_bad_input_keeps_a_picture(tmp_path, cli_run, sphere):
+    for src, name in ((cli_run, "run.png"), (sphere, "agg.png")):
+        out = str(tmp_path / name)
+        r = subprocess.run([dustagg_bin(), "render", src, "-o", out], capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
+        with open(out, "rb") as f:
+            assert f.read(8) == PNG
+        assert os.path.getsize(out) > 20000
+        assert not os.path.exists(out + ".tmp.png")
+    before = (tmp_path / "run.png").read_bytes()
+    r = subprocess.run([dustagg_bin(), "render", str(tmp_path / "nothing"), "-o", str(tmp_path / "run.png")])
+    assert r.returncode == 2 and (tmp_path / "run.png").read_bytes() == before
