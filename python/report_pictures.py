@@ -137,7 +137,7 @@ def _cpe_sphere(d, out, phi, R, seed, relax_fast):
 def fig_bcca_cpe(d, out, study):
     name = "bcca_vs_cpe.png"
     with sqlite3.connect(os.path.join(d, "results.sqlite")) as db:
-        r = db.execute("SELECT phi, radius_r1, path FROM spheres WHERE sample=1 ORDER BY phi DESC, radius_r1 DESC").fetchall()
+        r = db.execute("SELECT phi, radius_r1, path FROM spheres WHERE sample=1 ORDER BY phi DESC, radius_r1 ASC").fetchall()
     if not r:
         return _no_runs(out, name, "no relaxed BCCA spheres in this study")
     phi, R, bcca_path = r[0]

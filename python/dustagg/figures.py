@@ -214,8 +214,7 @@ def mv1_vs_pcomp(ax, results):
         ax.legend(handles=handles, fontsize=7)
     ax.set_xscale("log")
     ax.set_yscale("log")
-    if allP:
-        ax.set_xlim(min(allP) / 2, max(allP) * 2)
+    ax.margins(x=0.35, y=0.35)
     ax.set_xlabel("compressive strength P_comp(phi) (Pa)")
     ax.set_ylabel("m_v1 (g)")
     ax.set_title("m_v1 against P_comp: " + said, fontsize=9)
