@@ -44,39 +44,42 @@ def _no_runs(out, name, why):
     return name, why
 
 
+def _snapshot_grid(out, name, runs, rendered):
+    """Rows: the runs; columns: initial, maximum compression, final (cross-sections or views)."""
+    fig, axes = plt.subplots(len(runs), 3, figsize=(15, 3.9 * len(runs)), squeeze=False)
+    for row, (v, outcome, run) in zip(axes, runs):
+        figures.collision_snapshots(run, [] if rendered else row, row if rendered else None)
+        for ax in row:
+            ax.set_title(f"v = {v:.3g} m/s ({outcome}): " + ax.get_title().split(": ")[0], fontsize=9)
+    if not rendered:
+        figures.body_legend(axes[0][0])
+    fig.tight_layout()
+    figures.save(fig, os.path.join(out, name))
+
+
+def _runs_named(d, runs):
+    return ", ".join(_rel(d, r.path) for _, _, r in runs)
+
+
 def fig_snapshots(d, out, key, runs):
     name = "snapshots.png"
     if not runs:
         return _no_runs(out, name, "no collisions collected: no snapshots")
-    n = len(runs)
-    fig, axes = plt.subplots(n, 3, figsize=(15, 3.9 * n), squeeze=False)
-    for row, (v, outcome, run) in zip(axes, runs):
-        figures.collision_snapshots(run, row, None)
-        row[0].set_ylabel(f"v = {v:.3g} m/s ({outcome})\ny / r1")
-    figures.body_legend(axes[0][0])
-    fig.tight_layout()
-    figures.save(fig, os.path.join(out, name))
+    _snapshot_grid(out, name, runs, rendered=False)
     return name, (f"Collision snapshots (initial, maximum compression, final) of phi = {key[0]}, R = {key[1]:g} r1 at "
-                  f"{n} velocities, sample 1, as cross-sections: every monomer within r1 of the plane z = z_c through "
-                  f"the centres is drawn as its disc of intersection with the plane, coloured by body. Runs: "
-                  + ", ".join(_rel(d, r.path) for _, _, r in runs) + ".")
+                  f"{len(runs)} velocities, sample 1, as cross-sections: every monomer within r1 of the plane z = z_c "
+                  f"through the centres is drawn as its disc of intersection with the plane, coloured by body. "
+                  f"Runs: {_runs_named(d, runs)}.")
 
 
 def fig_views(d, out, key, runs):
     name = "snapshot_views.png"
     if not runs:
         return _no_runs(out, name, "no collisions collected: no snapshots")
-    n = len(runs)
-    fig, axes = plt.subplots(n, 3, figsize=(15, 3.9 * n), squeeze=False)
-    for row, (v, outcome, run) in zip(axes, runs):
-        figures.collision_snapshots(run, [], row)
-        for ax in row:
-            ax.set_title(f"v = {v:.3g} m/s ({outcome}): " + ax.get_title().split(": rendered")[0], fontsize=9)
-    fig.tight_layout()
-    figures.save(fig, os.path.join(out, name))
+    _snapshot_grid(out, name, runs, rendered=True)
     return name, (f"Rendered views of the same snapshots (VTK offscreen rendering, monomers as lit spheres "
                   f"coloured by body, viewed along -z with the collision axis x to the right): phi = {key[0]}, "
-                  f"R = {key[1]:g} r1. Runs: " + ", ".join(_rel(d, r.path) for _, _, r in runs) + ".")
+                  f"R = {key[1]:g} r1. Runs: {_runs_named(d, runs)}.")
 
 
 def fig_channels(d, out, key, runs):
@@ -101,7 +104,7 @@ def fig_channels(d, out, key, runs):
                   "positions, coloured by the channel (normal, sliding, rolling, twisting) in which their contacts "
                   "dissipated most, in the compression phase (first contact to maximum compression) and the stretching "
                   f"phase (from the maximum kinetic energy after it to the end); phi = {key[0]}, R = {key[1]:g} r1 "
-                  f"({said}). Runs: " + ", ".join(_rel(d, r.path) for _, _, r in touched) + ".")
+                  f"({said}). Runs: {_runs_named(d, touched)}.")
 
 
 def fig_pull(d, out, key, runs):
@@ -121,7 +124,7 @@ def fig_pull(d, out, key, runs):
     figures.save(fig, os.path.join(out, name))
     return name, ("Cumulative dissipation after maximum compression, E_dis,pull(t) = E_dis(t) - E_dis(t_max_compression), "
                   f"by channel and in total, in units of the initial kinetic energy K_ini; phi = {key[0]}, R = {key[1]:g} r1 "
-                  f"(at the end: {'; '.join(ends)}). Runs: " + ", ".join(_rel(d, r.path) for _, _, r in runs) + ".")
+                  f"(at the end: {'; '.join(ends)}). Runs: {_runs_named(d, runs)}.")
 
 
 def _cpe_sphere(d, out, phi, R, seed, relax_fast):
