@@ -2,7 +2,8 @@
 DEB_PACKAGES := build-essential cmake pkg-config git libcli11-dev libtomlplusplus-dev nlohmann-json3-dev \
                 libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin \
                 python3 python3-numpy python3-matplotlib \
-                libxxhash-dev python3-xxhash python3-vtk9
+                libxxhash-dev python3-xxhash python3-vtk9 python3-dev pybind11-dev python3-pandas python3-pytest \
+                xvfb xauth util-linux
 BIN := build/bin/dustagg
 JOBS ?= 2
 
