@@ -12,6 +12,28 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(DUSTAGG_BUILD_TESTS "Build the test suite" ON)
 option(DUSTAGG_BUILD_BENCH "Build Google Benchmark microbenchmarks" ON)
+# The CUDA backend (src/dustagg/cuda, docs/performance.md "For the GPU backend"): on where a CUDA
+# compiler is found. The CPU code and its results are the same either way.
+include(CheckLanguage)
+check_language(CUDA)
+if(CMAKE_CUDA_COMPILER)
+  set(_dustagg_cuda_default ON)
+else()
+  set(_dustagg_cuda_default OFF)
+endif()
+option(DUSTAGG_CUDA "Build the CUDA backend (--device gpu)" ${_dustagg_cuda_default})
+if(DUSTAGG_CUDA)
+  if(NOT DEFINED CMAKE_CUDA_ARCHITECTURES)
+    set(CMAKE_CUDA_ARCHITECTURES 80 90)  # A100, H100/H200
+  endif()
+  enable_language(CUDA)
+  # CMake 3.25 knows no CUDA20 dialect flag for nvcc (the physics headers are C++20): given here.
+  set(CMAKE_CUDA20_STANDARD_COMPILE_OPTION "-std=c++20")
+  set(CMAKE_CUDA20_EXTENSION_COMPILE_OPTION "-std=c++20")
+  set(CMAKE_CUDA_STANDARD 20)
+  set(CMAKE_CUDA_STANDARD_REQUIRED ON)
+  find_package(CUDAToolkit REQUIRED)
+endif()
 
 find_package(OpenMP REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
@@ -32,11 +54,12 @@ add_custom_target(dustagg_version
   BYPRODUCTS ${DUSTAGG_VERSION_HEADER}
   COMMENT "code version")
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# (C++ only: the CUDA sources get their own options in src/dustagg/cuda/CMakeLists.txt.)
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra> $<$<COMPILE_LANGUAGE:CXX>:-Wpedantic>)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # Neither flag changes a result: std::sqrt without the errno branch, and selects that may be
 # evaluated on all lanes. Together they let the contact loops vectorise (docs/performance.md).
-add_compile_options(-fno-math-errno -fno-trapping-math)
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno> $<$<COMPILE_LANGUAGE:CXX>:-fno-trapping-math>)
 # Vector units for the contact loops, chosen from the building machine's flags (auto):
 #   AVX-512 (F, CD, BW, DQ, VL): x86-64-v4 with 512-bit vectors. GCC's default for v4 keeps loops at
 #     256 bits (to spare Intel cores of 2017-2019 their AVX-512 clock drop); at 512 bits the contact
@@ -69,7 +92,9 @@ elseif(NOT DUSTAGG_ARCH STREQUAL "")
 endif()
 if(_dustagg_march)
   message(STATUS "dustagg: -march=${_dustagg_march} ${_dustagg_vector_options} -ffp-contract=off")
-  add_compile_options(-march=${_dustagg_march} ${_dustagg_vector_options} -ffp-contract=off)
+  foreach(_o -march=${_dustagg_march} ${_dustagg_vector_options} -ffp-contract=off)
+    add_compile_options($<$<COMPILE_LANGUAGE:CXX>:${_o}>)
+  endforeach()
 endif()
 
 add_subdirectory(src/dustagg)

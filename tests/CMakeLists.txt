@@ -16,6 +16,12 @@ endfunction()
 dustagg_test_tier(unit)
 dustagg_test_tier(physics)
 dustagg_test_tier(integration)
+# The CUDA backend against the CPU (label gpu: needs a GPU, so not in the default `make test`;
+# bench/gpu_check.sh runs it).
+if(DUSTAGG_CUDA)
+  dustagg_test_tier(gpu)
+  target_link_libraries(test_gpu PRIVATE dustagg_backend)
+endif()
 
 # Command-line behaviour (bad input, exit codes, outputs) as shell tests.
 file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)

@@ -13,5 +13,17 @@ target_link_libraries(dustagg_core PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nloh
 file(GLOB DUSTAGG_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(dustagg ${DUSTAGG_CLI_SOURCES})
 add_dependencies(dustagg dustagg_version)
-target_link_libraries(dustagg PRIVATE dustagg_core CLI11::CLI11)
+target_link_libraries(dustagg PRIVATE dustagg_backend dustagg_core CLI11::CLI11)
 target_compile_definitions(dustagg PRIVATE DUSTAGG_PYTHON_DIR="${PROJECT_SOURCE_DIR}/python")
+
+# The backends behind the step seam (backend/make_stepper.hpp): the CPU engine, and the CUDA
+# stepper (cuda/) where the build has it.
+if(DUSTAGG_CUDA)
+  add_subdirectory(cuda)
+endif()
+add_library(dustagg_backend STATIC backend/make_stepper.cpp backend/stepper_state.cpp)
+target_link_libraries(dustagg_backend PUBLIC dustagg_core)
+if(DUSTAGG_CUDA)
+  target_link_libraries(dustagg_backend PUBLIC dustagg_cuda)
+  target_compile_definitions(dustagg_backend PRIVATE DUSTAGG_HAVE_CUDA=1)
+endif()

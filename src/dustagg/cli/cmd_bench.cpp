@@ -24,6 +24,9 @@
 
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
+#include "dustagg/cli/device_option.hpp"
+#include "dustagg/cli/bench_device.hpp"
+#include "dustagg/cli/state_hash.hpp"
 #include "dustagg/collide/bench_scenario.hpp"
 #include "dustagg/engine/thread_budget.hpp"
 #include "dustagg/io/input_error.hpp"
@@ -82,20 +85,6 @@ double cpu_seconds() {
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-// FNV-1a over the dynamic state: equal hashes for runs that agree bit for bit (thread counts).
-template <class T>
-void hash_bytes(uint64_t& h, const std::vector<T>& v) {
-  const auto* p = reinterpret_cast<const unsigned char*>(v.data());
-  for (std::size_t k = 0; k < v.size() * sizeof(T); ++k) { h ^= p[k]; h *= 1099511628211ull; }
-}
-std::string state_hash(const System& sys) {
-  uint64_t h = 1469598103934665603ull;
-  const Particles& p = sys.particles();
-  hash_bytes(h, p.x); hash_bytes(h, p.v); hash_bytes(h, p.omega); hash_bytes(h, p.force); hash_bytes(h, p.torque);
-  hash_bytes(h, sys.contacts().pair); hash_bytes(h, sys.contacts().state);
-  return fmt::format("{:016x}", h);
 }
 
 struct BenchArgs {
@@ -331,6 +320,7 @@ void add_bench_command(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   cmd->add_option("--threads", a->threads,
                   "OpenMP threads (default: OMP_NUM_THREADS, SLURM_CPUS_PER_TASK, else the CPUs of the affinity mask)");
+  auto device = add_device_option(cmd);
   cmd->add_option("--contention", a->contention,
                   "run beside a contender on the same CPUs: copy (a second bench) or busy (a busy loop per CPU)")
       ->check(CLI::IsMember({"none", "copy", "busy"}))
@@ -348,7 +338,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--size-list", a->size_list, "total monomer counts for --sizes, comma separated")->capture_default_str();
   cmd->add_option("--write-positions", a->positions,
                   "write the initial configuration (x y z agg_id, metres) for the LAMMPS comparison and exit");
-  cmd->callback([a, steps] {
+  cmd->callback([a, steps, device] {
     if (a->steps <= 0) throw InputError("--steps", "must be positive");
     if (a->monomers < 10) throw InputError("--monomers", "must be at least 10");
     a->steps_given = steps->count() > 0;
@@ -365,9 +355,12 @@ void add_bench_command(CLI::App& app) {
       fmt::print(stderr, "wrote {} monomers to {}\n", agg.size(), a->positions);
       return;
     }
+    if (a->sizes && device->device() != Device::cpu) throw InputError("--device", "--sizes measures the CPU engine only");
     if (a->sizes) { run_sizes(*a); return; }
-    const nlohmann::json r = run_bench(*a);
+    const nlohmann::json r =
+        device->device() == Device::cpu ? run_bench(*a) : run_stepper_bench(a->monomers, a->steps, !a->no_sort, device->device());
     if (a->json) { fmt::print("{}\n", r.dump(2)); return; }
+    if (device->device() != Device::cpu) { print_stepper_bench(r); return; }
     print_bench(r);
   });
 }

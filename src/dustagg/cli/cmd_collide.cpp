@@ -9,6 +9,7 @@
 
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
+#include "dustagg/cli/device_option.hpp"
 #include "dustagg/collide/collision_run.hpp"
 #include "dustagg/io/input_error.hpp"
 
@@ -64,6 +65,7 @@ void add_collide_command(CLI::App& app) {
   cmd->add_flag("--stop-when-separated", a->cfg.stop_when_separated,
                 "end early once the bodies have been apart for 1e3 t_c and recede");
   cmd->add_option("--threads", a->threads, "OpenMP threads");
+  add_cpu_only_device_option(cmd, "collide");
   cmd->add_flag("--force", a->force, "overwrite a finished run or a checkpoint of another run in the directory");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
   cmd->callback([a] {

@@ -13,6 +13,7 @@
 #include "dustagg/build/compress.hpp"
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
+#include "dustagg/cli/device_option.hpp"
 #include "dustagg/cli/prepare_common.hpp"
 #include "dustagg/io/input_error.hpp"
 
@@ -76,6 +77,7 @@ void add_compress_command(CLI::App& app) {
   cmd->add_option("--checkpoint-every", a->checkpoint_min, "wall minutes between checkpoints (0: none)")->capture_default_str();
   cmd->add_flag("--no-fast-approach", a->no_fast, "run the dynamics from L0 instead of jumping to the first image contact");
   cmd->add_option("--threads", a->threads, "OpenMP threads");
+  add_cpu_only_device_option(cmd, "compress");
   cmd->add_option("-o,--output", a->prefix, "output prefix: PREFIX_phi<F>.agg per target and PREFIX.csv")->required();
   cmd->callback([a] {
     for (double p : a->phi) {

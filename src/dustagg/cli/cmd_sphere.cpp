@@ -7,6 +7,7 @@
 #include "dustagg/build/sphere_cut.hpp"
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
+#include "dustagg/cli/device_option.hpp"
 #include "dustagg/cli/relax_run.hpp"
 #include "dustagg/io/input_error.hpp"
 
@@ -29,6 +30,7 @@ void add_sphere_command(CLI::App& app) {
   cmd->add_option("--max-radius-cells", a->max_cells, "largest radius allowed, in cell sides")->capture_default_str();
   cmd->add_flag("--no-relax", a->no_relax, "write the cut sphere without relaxing it");
   cmd->add_option("--threads", a->threads, "OpenMP threads");
+  add_cpu_only_device_option(cmd, "sphere");
   cmd->add_option("-o,--output", a->out, "output aggregate file (.agg)")->required();
   a->relax.add_to(*cmd);
   cmd->callback([a] {

@@ -12,7 +12,7 @@ struct ContactGeometry {
 };
 
 // r12 = x1 - x2 (minimum image already applied when periodic).
-inline ContactGeometry contact_geometry(const Vec3& r12, double r1) {
+DUSTAGG_HD inline ContactGeometry contact_geometry(const Vec3& r12, double r1) {
   const double d = norm(r12);
   return {r12 / d, d, 2 * r1 - d};
 }
@@ -20,7 +20,7 @@ inline ContactGeometry contact_geometry(const Vec3& r12, double r1) {
 // A contact is made where two monomers touch, d^2 <= touch_distance2(r1), with a tolerance so that
 // exactly touching bonds of a BCCA (d = 2 r1 up to round-off) count as in contact (PHYSICS.md 2.2).
 inline constexpr double kTouchTolerance = 1e-10;
-inline double touch_distance2(double r1) { return 4 * r1 * r1 * (1 + kTouchTolerance); }
+DUSTAGG_HD inline double touch_distance2(double r1) { return 4 * r1 * r1 * (1 + kTouchTolerance); }
 
 // The state a contact carries from step to step (PHYSICS.md 2.4, 2.7; STYLE 4).
 struct ContactState {
@@ -31,17 +31,17 @@ struct ContactState {
 };
 
 // A new contact at touching (PHYSICS.md 2.2): pointers face each other, no twist.
-inline ContactState new_contact_state(const Vec3& nc) { return {-nc, nc, nc, 0.0}; }
+DUSTAGG_HD inline ContactState new_contact_state(const Vec3& nc) { return {-nc, nc, nc, 0.0}; }
 
 // Energy per channel; used both for dissipation books and for stored elastic energy.
 struct ChannelEnergy {
   double normal = 0, slide = 0, roll = 0, twist = 0, damp = 0;
-  ChannelEnergy& operator+=(const ChannelEnergy& o) {
+  DUSTAGG_HD ChannelEnergy& operator+=(const ChannelEnergy& o) {
     normal += o.normal; slide += o.slide; roll += o.roll; twist += o.twist; damp += o.damp;
     return *this;
   }
-  double total() const { return normal + slide + roll + twist + damp; }
-  ChannelEnergy scaled(double f) const { return {normal * f, slide * f, roll * f, twist * f, damp * f}; }
+  DUSTAGG_HD double total() const { return normal + slide + roll + twist + damp; }
+  DUSTAGG_HD ChannelEnergy scaled(double f) const { return {normal * f, slide * f, roll * f, twist * f, damp * f}; }
 };
 
 }  // namespace dustagg

@@ -64,7 +64,7 @@ struct ContactLoad {
 };
 
 // Stored elastic energies of a contact, per channel (normal in the paper's zero point).
-inline ChannelEnergy contact_energy(const ContactParams& p, const ContactState& s, const ContactGeometry& g) {
+DUSTAGG_HD inline ChannelEnergy contact_energy(const ContactParams& p, const ContactState& s, const ContactGeometry& g) {
   const Vec3 w = sliding::w_vector(s.n1, s.n2, p.r1);
   ChannelEnergy e;
   e.normal = jkr::energy(g.delta);
@@ -91,7 +91,7 @@ struct WadaContactLaw {
   // (sliding::load, with the division by d as a product with inv_d), rolling torque
   // (rolling::torque1), twisting torque (twisting::torque1) and the JKR force fn. Straight-line
   // code, vectorised by the engine.
-  [[gnu::always_inline]] static ContactLoad elastic(const ContactParams& p, const Vec3& nc, double inv_d, double fn,
+  [[gnu::always_inline]] DUSTAGG_HD static ContactLoad elastic(const ContactParams& p, const Vec3& nc, double inv_d, double fn,
                                                     const Vec3& n1, const Vec3& n2, const Vec3& w, const Vec3& zeta,
                                                     double phi) {
     const Vec3 f_s = (p.k_s * dot(w, nc) * inv_d) * zeta;
@@ -103,19 +103,19 @@ struct WadaContactLaw {
 
   // Whether a contact needs the full path this step: its sliding or rolling displacement or its
   // (advanced) twist angle beyond the threshold (PHYSICS.md 2.5-2.7).
-  [[gnu::always_inline]] static bool beyond_elastic(const ContactParams& p, const Vec3& zeta, const Vec3& xi, double phi) {
+  [[gnu::always_inline]] DUSTAGG_HD static bool beyond_elastic(const ContactParams& p, const Vec3& zeta, const Vec3& xi, double phi) {
     return (norm2(zeta) > p.xi_s_crit * p.xi_s_crit) | (norm2(xi) > p.xi_crit * p.xi_crit) | (std::abs(phi) > p.phi_crit);
   }
 
   // Whether add_velocity_terms() does anything with these coefficients: the engine then gathers
   // the relative velocities of all contacts (kDamping below), else of none.
-  static bool has_velocity_terms(const ContactParams& p) { return p.damping > 0; }
+  DUSTAGG_HD static bool has_velocity_terms(const ContactParams& p) { return p.damping > 0; }
 
   // The terms that depend on the relative velocity (v_rel_half: v1 - v2 at t_{n+1/2}, image
   // velocity included): the relaxation damping of PHYSICS.md 4, with its dissipation booked.
   // kDamping: whether p.damping may be nonzero (v_rel_half is read only then).
   template <bool kDamping>
-  [[gnu::always_inline]] static void add_velocity_terms(const ContactParams& p, const Vec3& v_rel_half, const Vec3& nc,
+  [[gnu::always_inline]] DUSTAGG_HD static void add_velocity_terms(const ContactParams& p, const Vec3& v_rel_half, const Vec3& nc,
                                                         double dt, ContactLoad& load, ChannelEnergy& dissipated) {
     if constexpr (kDamping) {
       if (p.damping > 0) {
@@ -131,7 +131,7 @@ struct WadaContactLaw {
   // a block of contacts at a time) and inv_d = 1/g.d. s.n1, s.n2 must already be rotated to
   // t_{n+1}. Adds exact dissipation to `dissipated`.
   template <bool kDamping>
-  [[gnu::always_inline]] static ContactLoad full(const ContactParams& p, const ContactGeometry& g, double inv_d, double fn,
+  [[gnu::always_inline]] DUSTAGG_HD static ContactLoad full(const ContactParams& p, const ContactGeometry& g, double inv_d, double fn,
                                                  const ContactKinematics& k, double dt, ContactState& s,
                                                  ChannelEnergy& dissipated) {
     Vec3 w = sliding::w_vector(s.n1, s.n2, p.r1);
@@ -184,7 +184,7 @@ struct WadaContactLaw {
 using ContactLaw = WadaContactLaw;
 
 // One contact through the full path of the law, with the JKR force from its overlap.
-inline ContactLoad evaluate_contact(const ContactParams& p, const ContactGeometry& g, const ContactKinematics& k,
+DUSTAGG_HD inline ContactLoad evaluate_contact(const ContactParams& p, const ContactGeometry& g, const ContactKinematics& k,
                                     double dt, ContactState& s, ChannelEnergy& dissipated) {
   const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
   return ContactLaw::full<true>(p, g, 1.0 / g.d, fn, k, dt, s, dissipated);

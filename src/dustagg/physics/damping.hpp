@@ -7,7 +7,7 @@ namespace dustagg::damping {
 
 struct Result { Vec3 force1; double power; };  // power = dissipation rate c v_n^2
 
-inline Result normal(double coefficient, const Vec3& v_rel, const Vec3& nc) {
+DUSTAGG_HD inline Result normal(double coefficient, const Vec3& v_rel, const Vec3& nc) {
   const double vn = dot(v_rel, nc);
   return {(-coefficient * vn) * nc, coefficient * vn * vn};
 }

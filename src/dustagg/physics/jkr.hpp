@@ -4,7 +4,27 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dustagg/physics/host_device.hpp"
+
+// The CUDA backend's kernels cannot read the host's dynamically initialised constants below: they
+// read copies of the host values in device memory (so both backends compute with the same bits).
+// DUSTAGG_JKR_CONSTANT(host, device) is the one the code being compiled can see.
+#if defined(__CUDA_ARCH__)
+#define DUSTAGG_JKR_CONSTANT(host_value, device_value) (device_value)
+#else
+#define DUSTAGG_JKR_CONSTANT(host_value, device_value) (host_value)
+#endif
+
 namespace dustagg::jkr {
+
+struct ScalarConstants {
+  double delta0, inv_delta0, cbrt6, uw_at_touch, x_break, y_break;
+};
+#if defined(__CUDACC__)
+// One copy per CUDA translation unit (internal linkage).
+static __device__ ScalarConstants g_device_scalars;
+#endif
+
 
 inline const double kDelta0 = std::cbrt(16.0 / 9.0);       // equilibrium overlap / delta_c
 inline const double kInvDelta0 = 1.0 / kDelta0;
@@ -19,8 +39,8 @@ inline const double kUWAtTouch = [] {
 // Contact radius alpha = a/a0 from the overlap delta (delta_c units), closed form of PHYSICS.md 2.1.
 // Valid on the physical branch delta >= -delta_c; round-off at the break point is clamped. The
 // reference for the fast inversion below and its fallback beyond the table.
-inline double alpha_of_delta_closed(double delta) {
-  const double y = delta / kDelta0;
+DUSTAGG_HD inline double alpha_of_delta_closed(double delta) {
+  const double y = delta / DUSTAGG_JKR_CONSTANT(kDelta0, ::dustagg::jkr::g_device_scalars.delta0);
   double disc = 1.0 / 1296.0 + y * y * y / 729.0;
   disc = disc > 0 ? disc : 0;
   const double sq = std::sqrt(disc);
@@ -98,37 +118,46 @@ inline InverseTable make_inverse_table() {
 inline const InverseTable kInverse = make_inverse_table();
 }  // namespace detail
 
+#if defined(__CUDACC__)
+// The device's copy of the table (cuda/ fills it, with g_device_scalars, before its first kernel).
+static __device__ detail::InverseTable g_device_inverse;
+#endif
+inline ScalarConstants scalar_constants_from_host() {
+  return {kDelta0, kInvDelta0, kCbrt6, kUWAtTouch, detail::kXBreak, detail::kYBreak};
+}
+
 namespace detail {
 // Y = y - y_b >= 0 (clamped at the break point) from delta. The clamp as (Y + |Y|)/2, exact, so
 // that loops over many contacts vectorise without a select.
-inline double overlap_excess(double delta) {
-  const double Y = delta * kInvDelta0 - kYBreak;
+DUSTAGG_HD inline double overlap_excess(double delta) {
+  const double Y = delta * DUSTAGG_JKR_CONSTANT(kInvDelta0, ::dustagg::jkr::g_device_scalars.inv_delta0) -
+                   DUSTAGG_JKR_CONSTANT(kYBreak, ::dustagg::jkr::g_device_scalars.y_break);
   return 0.5 * (Y + std::abs(Y));
 }
 // x = x_b + t g(s) on one piece of the table (Estrin's scheme: short dependency chains).
-[[gnu::always_inline]] inline double sqrt_alpha_from_piece(double t, double s, double c0, double c1, double c2, double c3,
+[[gnu::always_inline]] DUSTAGG_HD inline double sqrt_alpha_from_piece(double t, double s, double c0, double c1, double c2, double c3,
                                                            double c4, double c5, double c6, double c7) {
   const double s2 = s * s, s4 = s2 * s2;
   const double g = ((c0 + s * c1) + s2 * (c2 + s * c3)) + s4 * ((c4 + s * c5) + s2 * (c6 + s * c7));
-  return kXBreak + t * g;
+  return DUSTAGG_JKR_CONSTANT(kXBreak, ::dustagg::jkr::g_device_scalars.x_break) + t * g;
 }
 }  // namespace detail
 
 // x = sqrt(alpha) as a function of delta (delta_c units) on the physical branch: the form the
 // contact kernel uses (F_n = 4 x^3 (x^3 - 1) needs no further root). Values below the break point
 // are clamped to it, like the closed form.
-inline double sqrt_alpha_of_delta(double delta) {
+DUSTAGG_HD inline double sqrt_alpha_of_delta(double delta) {
   using detail::InverseTable;
   const double t = std::sqrt(detail::overlap_excess(delta));
   if (!(t < InverseTable::kTMax)) [[unlikely]] return std::sqrt(alpha_of_delta_closed(delta));  // y > 63
   const double pos = t * InverseTable::kInvWidth;
   const int k = static_cast<int>(pos);
-  const double* c = detail::kInverse.c[k];
+  const double* c = DUSTAGG_JKR_CONSTANT(detail::kInverse, ::dustagg::jkr::g_device_inverse).c[k];
   return detail::sqrt_alpha_from_piece(t, 2 * (pos - k) - 1, c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7]);
 }
 
 // alpha = a/a0 from delta (delta_c units); the fast inversion above.
-inline double alpha_of_delta(double delta) {
+DUSTAGG_HD inline double alpha_of_delta(double delta) {
   const double x = sqrt_alpha_of_delta(delta);
   return x * x;
 }
@@ -148,27 +177,30 @@ inline double alpha_of_delta_newton(double delta) {
 }
 
 // delta(alpha) in delta_c units: 6^(1/3) (2 alpha^2 - 4/3 alpha^(1/2)).
-inline double delta_of_alpha(double alpha) {
-  return kCbrt6 * (2 * alpha * alpha - 4.0 / 3.0 * std::sqrt(alpha));
+DUSTAGG_HD inline double delta_of_alpha(double alpha) {
+  return DUSTAGG_JKR_CONSTANT(kCbrt6, ::dustagg::jkr::g_device_scalars.cbrt6) * (2 * alpha * alpha - 4.0 / 3.0 * std::sqrt(alpha));
 }
 
 // Normal force F_n/F_c = 4 (alpha^3 - alpha^(3/2)); positive is repulsive.
-inline double force_of_alpha(double alpha) { return 4 * (alpha * alpha * alpha - alpha * std::sqrt(alpha)); }
+DUSTAGG_HD inline double force_of_alpha(double alpha) { return 4 * (alpha * alpha * alpha - alpha * std::sqrt(alpha)); }
 // The same from x = sqrt(alpha): 4 x^3 (x^3 - 1), no root needed.
-inline double force_of_sqrt_alpha(double x) {
+DUSTAGG_HD inline double force_of_sqrt_alpha(double x) {
   const double x3 = x * x * x;
   return 4 * x3 * (x3 - 1);
 }
-inline double force(double delta) { return force_of_sqrt_alpha(sqrt_alpha_of_delta(delta)); }
+DUSTAGG_HD inline double force(double delta) { return force_of_sqrt_alpha(sqrt_alpha_of_delta(delta)); }
 
 // Wada et al. (2007) eq. 6 form, zero at alpha = 0.
-inline double energy_wada_of_alpha(double alpha) {
+DUSTAGG_HD inline double energy_wada_of_alpha(double alpha) {
   const double a2 = alpha * alpha;
-  return 4 * kCbrt6 * (0.8 * a2 * a2 * alpha - 4.0 / 3.0 * a2 * alpha * std::sqrt(alpha) + a2 / 3.0);
+  return 4 * DUSTAGG_JKR_CONSTANT(kCbrt6, ::dustagg::jkr::g_device_scalars.cbrt6) *
+         (0.8 * a2 * a2 * alpha - 4.0 / 3.0 * a2 * alpha * std::sqrt(alpha) + a2 / 3.0);
 }
 
 // Normal elastic energy in the paper's convention, U_n(delta = 0) = 0 (PHYSICS.md 2.3).
-inline double energy_of_alpha(double alpha) { return energy_wada_of_alpha(alpha) - kUWAtTouch; }
-inline double energy(double delta) { return energy_of_alpha(alpha_of_delta(delta)); }
+DUSTAGG_HD inline double energy_of_alpha(double alpha) {
+  return energy_wada_of_alpha(alpha) - DUSTAGG_JKR_CONSTANT(kUWAtTouch, ::dustagg::jkr::g_device_scalars.uw_at_touch);
+}
+DUSTAGG_HD inline double energy(double delta) { return energy_of_alpha(alpha_of_delta(delta)); }
 
 }  // namespace dustagg::jkr

@@ -5,12 +5,12 @@
 
 namespace dustagg::rolling {
 
-inline Vec3 displacement(const Vec3& n1, const Vec3& n2, double R) { return R * (n1 + n2); }
-inline double energy(double k_r, const Vec3& xi) { return 0.5 * k_r * norm2(xi); }
+DUSTAGG_HD inline Vec3 displacement(const Vec3& n1, const Vec3& n2, double R) { return R * (n1 + n2); }
+DUSTAGG_HD inline double energy(double k_r, const Vec3& xi) { return 0.5 * k_r * norm2(xi); }
 
 // Shifts both pointers by Delta / (2R) = Delta / r1 so that |xi| returns to xi_crit; leaves
 // n1 - n2 (sliding) unchanged to first order. Call only when |xi| > xi_crit.
-inline void correct(Vec3& n1, Vec3& n2, const Vec3& xi, double xi_norm, double xi_crit, double r1) {
+DUSTAGG_HD inline void correct(Vec3& n1, Vec3& n2, const Vec3& xi, double xi_norm, double xi_crit, double r1) {
   if (!(xi_norm > xi_crit)) return;  // see sliding::correct: no 0/0 direction at the threshold
   const Vec3 excess = (1.0 - xi_crit / xi_norm) * xi;
   const Vec3 dhat = excess / norm(excess);
@@ -20,6 +20,6 @@ inline void correct(Vec3& n1, Vec3& n2, const Vec3& xi, double xi_norm, double x
 }
 
 // Torque on 1; the torque on 2 is its negative. M1 = -k_r R^2 n1 x n2.
-inline Vec3 torque1(double k_r, double R, const Vec3& n1, const Vec3& n2) { return (-k_r * R * R) * cross(n1, n2); }
+DUSTAGG_HD inline Vec3 torque1(double k_r, double R, const Vec3& n1, const Vec3& n2) { return (-k_r * R * R) * cross(n1, n2); }
 
 }  // namespace dustagg::rolling

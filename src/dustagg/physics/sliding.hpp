@@ -5,12 +5,12 @@
 namespace dustagg::sliding {
 
 // zeta = P w with w = r1 (n1 - n2): the sliding displacement in the contact plane.
-inline Vec3 displacement(const Vec3& w, const Vec3& nc) { return w - dot(w, nc) * nc; }
-inline Vec3 w_vector(const Vec3& n1, const Vec3& n2, double r1) { return r1 * (n1 - n2); }
-inline double energy(double k_s, const Vec3& zeta) { return 0.5 * k_s * norm2(zeta); }
+DUSTAGG_HD inline Vec3 displacement(const Vec3& w, const Vec3& nc) { return w - dot(w, nc) * nc; }
+DUSTAGG_HD inline Vec3 w_vector(const Vec3& n1, const Vec3& n2, double r1) { return r1 * (n1 - n2); }
+DUSTAGG_HD inline double energy(double k_s, const Vec3& zeta) { return 0.5 * k_s * norm2(zeta); }
 
 // Factor 1/(1 - (n.Dhat)^2) that compensates the shortening by renormalisation (Wada 2007 app.).
-inline double shift_factor(const Vec3& n, const Vec3& dhat) {
+DUSTAGG_HD inline double shift_factor(const Vec3& n, const Vec3& dhat) {
   const double c = dot(n, dhat);
   return 1.0 / (1.0 - c * c);
 }
@@ -19,7 +19,7 @@ inline double shift_factor(const Vec3& n, const Vec3& dhat) {
 // first order. Does nothing unless zeta_norm > zeta_crit: |zeta|^2 can exceed zeta_crit^2 by an ulp
 // while sqrt rounds to zeta_crit (a contact just corrected, re-evaluated), and the excess would
 // then be the zero vector, its direction 0/0.
-inline void correct(Vec3& n1, Vec3& n2, const Vec3& zeta, double zeta_norm, double zeta_crit, double r1) {
+DUSTAGG_HD inline void correct(Vec3& n1, Vec3& n2, const Vec3& zeta, double zeta_norm, double zeta_crit, double r1) {
   if (!(zeta_norm > zeta_crit)) return;
   const Vec3 excess = (1.0 - zeta_crit / zeta_norm) * zeta;
   const Vec3 dhat = excess / norm(excess);
@@ -30,7 +30,7 @@ inline void correct(Vec3& n1, Vec3& n2, const Vec3& zeta, double zeta_norm, doub
 
 // Force on 1 and torques on 1, 2: exact gradients of U_s = k_s |zeta|^2 / 2.
 struct Load { Vec3 force1, torque1, torque2; };
-inline Load load(double k_s, double r1, const Vec3& n1, const Vec3& n2, const Vec3& w, const Vec3& zeta,
+DUSTAGG_HD inline Load load(double k_s, double r1, const Vec3& n1, const Vec3& n2, const Vec3& w, const Vec3& zeta,
                  const Vec3& nc, double d) {
   return {(k_s * dot(w, nc) / d) * zeta, (-k_s * r1) * cross(n1, zeta), (k_s * r1) * cross(n2, zeta)};
 }

@@ -1,0 +1,39 @@
+#include "dustagg/backend/make_stepper.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+#include "dustagg/engine/system.hpp"
+#if defined(DUSTAGG_HAVE_CUDA)
+#include "dustagg/cuda/cuda_stepper.hpp"
+#endif
+
+namespace dustagg {
+
+std::string_view to_string(Device d) { return d == Device::gpu ? "gpu" : "cpu"; }
+
+bool build_has_cuda() {
+#if defined(DUSTAGG_HAVE_CUDA)
+  return true;
+#else
+  return false;
+#endif
+}
+
+std::unique_ptr<Stepper> make_stepper(System&& sys, Device device) {
+  if (device == Device::cpu) return std::make_unique<System>(std::move(sys));
+#if defined(DUSTAGG_HAVE_CUDA)
+  return std::make_unique<CudaStepper>(sys);
+#else
+  throw std::runtime_error("this build has no CUDA backend (configure with -DDUSTAGG_CUDA=ON)");
+#endif
+}
+
+std::string device_description(const Stepper& s) {
+#if defined(DUSTAGG_HAVE_CUDA)
+  if (const auto* gpu = dynamic_cast<const CudaStepper*>(&s)) return gpu->device_name();
+#endif
+  return s.backend() == "cpu" ? "CPU (OpenMP)" : std::string(s.backend());
+}
+
+}  // namespace dustagg

@@ -1,0 +1,30 @@
+#pragma once
+// The one place that picks a backend for a state: the CPU engine (System) or the CUDA stepper
+// (cuda/cuda_stepper.hpp) where this build has it. Drivers and the bench ask here, so that a
+// command needs no #ifdef of its own.
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "dustagg/engine/stepper.hpp"
+
+namespace dustagg {
+
+class System;
+
+enum class Device { cpu, gpu };
+
+// "cpu" or "gpu".
+std::string_view to_string(Device d);
+// Whether this build has the CUDA backend (configured with -DDUSTAGG_CUDA=ON).
+bool build_has_cuda();
+
+// The state of `sys` (initialized or resumed) behind the chosen backend: the System itself (moved)
+// for the CPU, a CudaStepper holding a copy of it on the GPU. Throws std::runtime_error with a
+// one-line reason where the build has no CUDA backend or no GPU can be used.
+std::unique_ptr<Stepper> make_stepper(System&& sys, Device device);
+
+// What runs a stepper's steps, for the outputs: "CPU (OpenMP)" or the GPU's name.
+std::string device_description(const Stepper& s);
+
+}  // namespace dustagg

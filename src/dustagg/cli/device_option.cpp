@@ -1,0 +1,33 @@
+#include "dustagg/cli/device_option.hpp"
+
+#include "dustagg/io/input_error.hpp"
+
+namespace dustagg::cli {
+
+namespace {
+CLI::Option* register_option(CLI::App* cmd, std::string& target) {
+  return cmd->add_option("--device", target,
+                         build_has_cuda() ? "where the steps run: cpu (OpenMP engine) or gpu (CUDA backend)"
+                                          : "where the steps run: cpu (this build has no CUDA backend for gpu)")
+      ->check(CLI::IsMember({"cpu", "gpu"}))
+      ->capture_default_str();
+}
+}  // namespace
+
+std::shared_ptr<DeviceChoice> add_device_option(CLI::App* cmd) {
+  auto choice = std::make_shared<DeviceChoice>();
+  register_option(cmd, choice->name)->each([](const std::string& v) {
+    if (v == "gpu" && !build_has_cuda())
+      throw InputError("--device", "this build has no CUDA backend (configure with -DDUSTAGG_CUDA=ON)");
+  });
+  return choice;
+}
+
+void add_cpu_only_device_option(CLI::App* cmd, const std::string& command) {
+  auto choice = std::make_shared<DeviceChoice>();
+  register_option(cmd, choice->name)->each([choice, command](const std::string& v) {
+    if (v == "gpu") throw InputError("--device", "gpu is not wired into " + command + " yet");
+  });
+}
+
+}  // namespace dustagg::cli

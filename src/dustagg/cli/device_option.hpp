@@ -1,0 +1,23 @@
+#pragma once
+// --device cpu|gpu: the one definition of the option for every command that steps a state.
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+
+#include "dustagg/backend/make_stepper.hpp"
+
+namespace dustagg::cli {
+
+struct DeviceChoice {
+  std::string name = "cpu";
+  Device device() const { return name == "gpu" ? Device::gpu : Device::cpu; }
+};
+
+// Adds --device to cmd; the choice is read in the command's callback.
+std::shared_ptr<DeviceChoice> add_device_option(CLI::App* cmd);
+
+// For a command whose driver still steps the CPU System directly: --device is offered, and gpu is
+// refused with a one-line error (exit 2) rather than run on the CPU unasked.
+void add_cpu_only_device_option(CLI::App* cmd, const std::string& command);
+
+}  // namespace dustagg::cli

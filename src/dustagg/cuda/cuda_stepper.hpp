@@ -1,0 +1,76 @@
+#pragma once
+// The CUDA backend (backend "cuda"): the step of PHYSICS.md 3.1 on one GPU, written to give the
+// reference stepper's bits (engine/reference_stepper.cpp is its specification): the same
+// operations in the same order per particle and per contact, through the same contact law
+// (ContactLaw::full, physics/ compiled for the device), loads summed per particle in ascending
+// contact order (a segmented reduction over adjacency rows, no floating-point atomics), the same
+// contact-table order after events, and the same re-sort schedule. docs/performance.md, "For the
+// GPU backend", describes the kernels. A plain C++ header: no CUDA type leaks out of cuda/.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "dustagg/engine/stepper.hpp"
+
+namespace dustagg {
+
+class CudaStepper final : public Stepper {
+ public:
+  // Adjacency rows start this wide (contacts per monomer); a row that fills is grown and its
+  // step's sums redone, never truncated. Equal spheres touch at most 12 others.
+  static constexpr int kInitialAdjacencyWidth = 16;
+
+  // A copy of the state of `source` (initialized or resumed: forces at the current level) on the
+  // current CUDA device. adjacency_width: the rows' starting width (tests start it small to
+  // exercise growth). Throws std::runtime_error when no device can be used.
+  explicit CudaStepper(const Stepper& source, int adjacency_width = kInitialAdjacencyWidth);
+  ~CudaStepper() override;
+  CudaStepper(const CudaStepper&) = delete;
+  CudaStepper& operator=(const CudaStepper&) = delete;
+
+  std::string_view backend() const override { return "cuda"; }
+  // nsteps steps on the device; the views below hold the state when this returns.
+  void run(int64_t nsteps) override;
+  // Periodic cell side and its rate for the coming step (moving boundaries), as System::set_box.
+  void set_box(double L, double Ldot) { box_.L = L; box_.Ldot = Ldot; }
+
+  const ContactParams& params() const override { return params_; }
+  double dt() const override { return dt_; }
+  const Box& box() const override { return box_; }
+  const Particles& particles() const override { return particles_; }
+  const ContactTable& contacts() const override { return contacts_; }
+  double time() const override { return time_; }
+  int64_t step_count() const override { return step_; }
+  const ChannelEnergy& broken_books() const override { return broken_; }
+  double created_energy() const override { return created_; }
+  const std::vector<ChannelEnergy>& particle_books() const override { return particle_books_; }
+
+  // The device's name, for the outputs ("NVIDIA H100 80GB HBM3").
+  const std::string& device_name() const { return device_name_; }
+  // The adjacency rows' current width, and how often a full row made a step redo its sums.
+  int adjacency_width() const;
+  int64_t adjacency_regrowths() const;
+
+  struct Device;  // the device buffers (cuda_stepper.cu)
+
+ private:
+  void step_on_device();
+  void download();
+
+  ContactParams params_;
+  double dt_;
+  Box box_;
+  Particles particles_;
+  ContactTable contacts_;
+  double time_;
+  int64_t step_;
+  ChannelEnergy broken_;
+  double created_;
+  std::vector<ChannelEnergy> particle_books_;
+  std::string device_name_;
+  std::unique_ptr<Device> dev_;
+};
+
+}  // namespace dustagg
