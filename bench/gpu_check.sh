@@ -5,6 +5,7 @@
 # of the bench collision), and the speed of `bench --device gpu` on a 1e6-monomer collision
 # against `bench --threads <cores>` on the same node. Usage: bench/gpu_check.sh [build-dir]
 # Results go to $OUT (or build-dir/gpu_check): the JSON of each bench, the test log, summary.txt.
+# Each stage has a time limit so that the whole stays within 10 minutes on a 16-core GPU node.
 set -uo pipefail
 root=$(cd "$(dirname "$(readlink -f "$0")")/.." && pwd)
 build=${1:-$root/build-cuda}
@@ -33,7 +34,7 @@ bin=$build/bin/dustagg
 # 2. Parity tests (bit for bit against the reference stepper; the bench collision's forces and
 # torques over 100 steps; outcome and energy channels after 2e4 steps).
 t=$SECONDS
-if "$build/bin/test_gpu" --gtest_output="xml:$out/test_gpu.xml" >"$out/test_gpu.log" 2>&1; then
+if timeout 300 "$build/bin/test_gpu" --gtest_output="xml:$out/test_gpu.xml" >"$out/test_gpu.log" 2>&1; then
   note "gpu tests: all passed ($((SECONDS - t)) s)"
 else
   note "gpu tests: FAILED ($(grep -c '^\[  FAILED  \]' "$out/test_gpu.log") lines; see $out/test_gpu.log)"
@@ -43,16 +44,16 @@ summary+=("$(grep -E "^(first 100 steps|2e4 steps):" "$out/test_gpu.log" | sed '
 
 # 3. Same bits: the bench state hash after 800 steps, GPU against this node's CPU engine.
 field() { python3 -c "import json,sys; print(json.load(open(sys.argv[1]))[sys.argv[2]])" "$1" "$2"; }
-"$bin" bench --device gpu --steps 800 --json >"$out/hash_gpu.json" 2>"$out/hash_gpu.err"
-"$bin" bench --threads "$cores" --steps 800 --json >"$out/hash_cpu.json" 2>"$out/hash_cpu.err"
+timeout 120 "$bin" bench --device gpu --steps 800 --json >"$out/hash_gpu.json" 2>"$out/hash_gpu.err"
+timeout 120 "$bin" bench --threads "$cores" --steps 800 --json >"$out/hash_cpu.json" 2>"$out/hash_cpu.err"
 hg=$(field "$out/hash_gpu.json" state_hash 2>/dev/null || echo "none: $(head -c 200 "$out/hash_gpu.err")")
 hc=$(field "$out/hash_cpu.json" state_hash 2>/dev/null || echo none)
 if [[ "$hg" == "$hc" ]]; then note "bench hash (800 steps): gpu $hg = cpu $hc: bit for bit"
 else note "bench hash (800 steps): gpu $hg, cpu $hc: DIFFERENT"; fi
 
 # 4. Speed on 1e6 monomers (two phi ~ 0.4 bench spheres of 5e5 each).
-"$bin" bench --device gpu --monomers 500000 --steps "${GPU_STEPS:-500}" --json >"$out/speed_gpu.json" 2>"$out/speed_gpu.err"
-"$bin" bench --threads "$cores" --monomers 500000 --steps "${CPU_STEPS:-50}" --json >"$out/speed_cpu.json" 2>"$out/speed_cpu.err"
+timeout 200 "$bin" bench --device gpu --monomers 500000 --steps "${GPU_STEPS:-500}" --json >"$out/speed_gpu.json" 2>"$out/speed_gpu.err"
+timeout 200 "$bin" bench --threads "$cores" --monomers 500000 --steps "${CPU_STEPS:-50}" --json >"$out/speed_cpu.json" 2>"$out/speed_cpu.err"
 pg=$(field "$out/speed_gpu.json" particle_steps_per_s 2>/dev/null || echo 0)
 pc=$(field "$out/speed_cpu.json" particle_steps_per_s 2>/dev/null || echo 0)
 eg=$(field "$out/speed_gpu.json" energy_error_rel 2>/dev/null || echo nan)

@@ -4,11 +4,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "dustagg/backend/stepper_state.hpp"
 #include "dustagg/cli/state_hash.hpp"
 #include "dustagg/collide/bench_scenario.hpp"
+#include "dustagg/io/input_error.hpp"
 #include "dustagg/io/manifest.hpp"
 
 namespace dustagg::cli {
@@ -24,7 +27,12 @@ nlohmann::json run_stepper_bench(std::size_t monomers_per_body, long steps, bool
   System sys = make_system(std::move(agg), ContactParams::from(c), 0.1);
   const EnergyBooks e0 = sys.energy();
   const std::size_t contacts0 = sys.contacts().size();
-  std::unique_ptr<Stepper> stepper = make_stepper(std::move(sys), device);
+  std::unique_ptr<Stepper> stepper;
+  try {
+    stepper = make_stepper(std::move(sys), device);
+  } catch (const std::runtime_error& e) {
+    throw InputError("--device " + std::string(to_string(device)), e.what());
+  }
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - tb0).count();
   const auto t0 = std::chrono::steady_clock::now();
   stepper->run(steps);
