@@ -5,11 +5,9 @@
 # bench/gpu_check.sh.)
 # Usage: device_option.sh <dustagg-binary> <source-dir>
 set -uo pipefail
-bin=$1
-w=$(mktemp -d)
+bin=$1 fail=0 w=$(mktemp -d)
 trap 'rm -rf "$w"' EXIT
-fail=0
-note() { echo "FAIL: $*"; fail=1; }
+note() { fail=1; echo "FAIL: $*"; }
 
 for c in collide compress sphere bench; do
   "$bin" "$c" --help 2>&1 | grep -q -- "--device" || note "$c --help does not offer --device"

@@ -71,17 +71,23 @@ TEST(CudaStepper, FastCollisionBitForBitWithTheReference) {
   compare_with_reference(sys, 600);
 }
 
-TEST(CudaStepper, PeriodicDampedCompressionBitForBitWithTheReference) {
+// A periodic cell at its first image contact, every monomer wrapped into [0, L)^3, with the
+// relaxation damping on: contacts through the faces, moving boundaries, the damping channel.
+System damped_periodic_cell() {
   const auto& mc = tsupport::ice_constants();
   Aggregate cell = make_initial_cell(tsupport::clean_bcca(7, 5, tsupport::equilibrium_bond(), 3.0), mc.r1);
-  const double L1 = first_image_contact_side(cell, mc.r1);
-  cell.box.L = L1;
-  for (Vec3& p : cell.particles.x)
-    for (int k = 0; k < 3; ++k) p[k] -= L1 * std::floor(p[k] / L1);
-  ContactParams p = tsupport::ice_params();
-  p.damping = 0.01;
-  const System sys = make_system(std::move(cell), p, 0.1);
-  compare_with_reference(sys, 1200, 2e-3 * 0.1);
+  cell.box.L = first_image_contact_side(cell, mc.r1);
+  const double side = cell.box.L;
+  std::transform(cell.particles.x.begin(), cell.particles.x.end(), cell.particles.x.begin(), [side](Vec3 q) {
+    return Vec3{q.x - side * std::floor(q.x / side), q.y - side * std::floor(q.y / side), q.z - side * std::floor(q.z / side)};
+  });
+  ContactParams damped = tsupport::ice_params();
+  damped.damping = 0.01;
+  return make_system(std::move(cell), damped, 0.1);
+}
+
+TEST(CudaStepper, PeriodicDampedCompressionBitForBitWithTheReference) {
+  compare_with_reference(damped_periodic_cell(), 1200, 2e-3 * 0.1);
 }
 
 TEST(CudaStepper, AcrossTheContactSortAndTwiceTheSameBits) {

@@ -485,18 +485,24 @@ struct CudaStepper::Device {
   }
 };
 
+CudaStepper::HostState CudaStepper::copy_state(const Stepper& s) {
+  HostState h;
+  h.particles = s.particles();
+  h.contacts = s.contacts();
+  h.particle_books = s.particle_books();
+  h.particle_books.resize(h.particles.size());
+  h.broken = s.broken_books();
+  h.params = s.params();
+  h.box = s.box();
+  h.dt = s.dt();
+  h.time = s.time();
+  h.created = s.created_energy();
+  h.step = s.step_count();
+  return h;
+}
+
 CudaStepper::CudaStepper(const Stepper& source, int adjacency_width)
-    : params_(source.params()),
-      dt_(source.dt()),
-      box_(source.box()),
-      particles_(source.particles()),
-      contacts_(source.contacts()),
-      time_(source.time()),
-      step_(source.step_count()),
-      broken_(source.broken_books()),
-      created_(source.created_energy()),
-      particle_books_(source.particle_books()),
-      dev_(std::make_unique<Device>()) {
+    : host_(copy_state(source)), dev_(std::make_unique<Device>()) {
   int devices = 0;
   const cudaError_t e = cudaGetDeviceCount(&devices);
   if (e != cudaSuccess || devices == 0)
@@ -512,25 +518,24 @@ CudaStepper::CudaStepper(const Stepper& source, int adjacency_width)
   check(cudaMemcpyToSymbol(jkr::g_device_scalars, &constants, sizeof constants), "JKR constants");
   check(cudaMemcpyToSymbol(jkr::g_device_inverse, &jkr::detail::kInverse, sizeof jkr::detail::kInverse), "JKR table");
 
-  particle_books_.resize(particles_.size());
   Device& d = *dev_;
-  d.n = static_cast<int>(particles_.size());
-  d.ncontacts = static_cast<int>(contacts_.size());
+  d.n = static_cast<int>(host_.particles.size());
+  d.ncontacts = static_cast<int>(host_.contacts.size());
   d.width = adjacency_width;
-  d.x.upload(particles_.x);
-  d.v.upload(particles_.v);
-  d.w.upload(particles_.omega);
-  d.f.upload(particles_.force);
-  d.m.upload(particles_.torque);
-  d.f_new.reserve(particles_.size(), false);
-  d.m_new.reserve(particles_.size(), false);
-  d.books.upload(particle_books_);
-  d.pair.upload(contacts_.pair);
-  d.state.upload(contacts_.state);
-  d.shift.upload(contacts_.shift);
-  d.dissipated.upload(contacts_.dissipated);
+  d.x.upload(host_.particles.x);
+  d.v.upload(host_.particles.v);
+  d.w.upload(host_.particles.omega);
+  d.f.upload(host_.particles.force);
+  d.m.upload(host_.particles.torque);
+  d.f_new.reserve(host_.particles.size(), false);
+  d.m_new.reserve(host_.particles.size(), false);
+  d.books.upload(host_.particle_books);
+  d.pair.upload(host_.contacts.pair);
+  d.state.upload(host_.contacts.state);
+  d.shift.upload(host_.contacts.shift);
+  d.dissipated.upload(host_.contacts.dissipated);
   d.scalars.reserve(1, false);
-  const Scalars s{broken_, created_, 0};
+  const Scalars s{host_.broken, host_.created, 0};
   check(cudaMemcpy(d.scalars.get(), &s, sizeof s, cudaMemcpyHostToDevice), "upload");
 }
 
@@ -548,31 +553,31 @@ void CudaStepper::run(int64_t nsteps) {
 void CudaStepper::download() {
   const Device& d = *dev_;
   const auto n = static_cast<std::size_t>(d.n), nc = static_cast<std::size_t>(d.ncontacts);
-  d.x.download(particles_.x, n);
-  d.v.download(particles_.v, n);
-  d.w.download(particles_.omega, n);
-  d.f.download(particles_.force, n);
-  d.m.download(particles_.torque, n);
-  d.books.download(particle_books_, n);
-  d.pair.download(contacts_.pair, nc);
-  d.state.download(contacts_.state, nc);
-  d.shift.download(contacts_.shift, nc);
-  d.dissipated.download(contacts_.dissipated, nc);
+  d.x.download(host_.particles.x, n);
+  d.v.download(host_.particles.v, n);
+  d.w.download(host_.particles.omega, n);
+  d.f.download(host_.particles.force, n);
+  d.m.download(host_.particles.torque, n);
+  d.books.download(host_.particle_books, n);
+  d.pair.download(host_.contacts.pair, nc);
+  d.state.download(host_.contacts.state, nc);
+  d.shift.download(host_.contacts.shift, nc);
+  d.dissipated.download(host_.contacts.dissipated, nc);
   Scalars s{};
   check(cudaMemcpy(&s, d.scalars.get(), sizeof s, cudaMemcpyDeviceToHost), "download");
-  broken_ = s.broken;
-  created_ = s.created;
+  host_.broken = s.broken;
+  host_.created = s.created;
 }
 
 void CudaStepper::step_on_device() {
   Device& d = *dev_;
-  const ContactParams& p = params_;
+  const ContactParams& p = host_.params;
   const int n = d.n;
   // The step's constants, computed on the host by the reference's expressions.
-  const double dt = dt_, hdt = 0.5 * dt, spin_c = hdt * (1.0 / p.I1);
+  const double dt = host_.dt, hdt = 0.5 * dt, spin_c = hdt * (1.0 / p.I1);
   StepConstants sc;
   sc.p = p;
-  sc.box = {box_.periodic, box_.L, box_.Ldot};
+  sc.box = {host_.box.periodic, host_.box.L, host_.box.Ldot};
   sc.dt = dt;
   sc.spin_m = dt / p.I1;
   sc.rot_m = 0.5 * dt * dt * (1.0 / p.I1);
@@ -580,7 +585,7 @@ void CudaStepper::step_on_device() {
   sc.touch2 = touch_distance2(p.r1);
 
   if (d.adjacency_stale) d.rebuild_adjacency();
-  if (n == 0) { ++step_; time_ += dt; return; }
+  if (n == 0) { ++host_.step; host_.time += dt; return; }
 
   // 1. Predictor.
   predict<<<blocks(n), kBlock>>>(n, d.x.get(), d.v.get(), d.f.get(), dt, hdt, sc.box);
@@ -608,16 +613,16 @@ void CudaStepper::step_on_device() {
   // 4 (search). Pairs that touch now and were not bonded at t_n, in canonical order.
   const Adjacency a{d.count.get(), d.adj.get(), d.width, d.pair.get()};
   const double reach = std::sqrt(sc.touch2) * (1 + 1e-9);
-  const int64_t per_side = box_.periodic ? static_cast<int64_t>(std::floor(box_.L / reach)) : 0;
-  const bool all_pairs = box_.periodic && per_side < 3;
+  const int64_t per_side = host_.box.periodic ? static_cast<int64_t>(std::floor(host_.box.L / reach)) : 0;
+  const bool all_pairs = host_.box.periodic && per_side < 3;
   d.pair_count.reserve(static_cast<std::size_t>(n), false);
   d.pair_offset.reserve(static_cast<std::size_t>(n), false);
   Cells cl{};
   if (!all_pairs) {
     uint32_t slots = 1024;
     while (slots < 2u * static_cast<uint32_t>(n)) slots <<= 1;
-    cl.side = box_.periodic ? box_.L / static_cast<double>(per_side) : reach;
-    cl.per_side = box_.periodic ? per_side : 0;
+    cl.side = host_.box.periodic ? host_.box.L / static_cast<double>(per_side) : reach;
+    cl.per_side = host_.box.periodic ? per_side : 0;
     cl.mask = slots - 1;
     d.cell_key.reserve(static_cast<std::size_t>(n), false);
     d.member.reserve(static_cast<std::size_t>(n), false);
@@ -680,10 +685,10 @@ void CudaStepper::step_on_device() {
     d.adjacency_stale = true;
   }
 
-  ++step_;
-  time_ += dt;
+  ++host_.step;
+  host_.time += dt;
   // The table back in canonical order on the engine's schedule.
-  if (step_ % contact_sort_interval() == 0 && d.ncontacts > 0) {
+  if (host_.step % contact_sort_interval() == 0 && d.ncontacts > 0) {
     const int nc = d.ncontacts;
     const auto snc = static_cast<std::size_t>(nc);
     d.order_key.reserve(snc, false);

@@ -34,18 +34,18 @@ class CudaStepper final : public Stepper {
   // nsteps steps on the device; the views below hold the state when this returns.
   void run(int64_t nsteps) override;
   // Periodic cell side and its rate for the coming step (moving boundaries), as System::set_box.
-  void set_box(double L, double Ldot) { box_.L = L; box_.Ldot = Ldot; }
+  void set_box(double L, double Ldot) { host_.box.L = L; host_.box.Ldot = Ldot; }
 
-  const ContactParams& params() const override { return params_; }
-  double dt() const override { return dt_; }
-  const Box& box() const override { return box_; }
-  const Particles& particles() const override { return particles_; }
-  const ContactTable& contacts() const override { return contacts_; }
-  double time() const override { return time_; }
-  int64_t step_count() const override { return step_; }
-  const ChannelEnergy& broken_books() const override { return broken_; }
-  double created_energy() const override { return created_; }
-  const std::vector<ChannelEnergy>& particle_books() const override { return particle_books_; }
+  const ContactParams& params() const override { return host_.params; }
+  double dt() const override { return host_.dt; }
+  const Box& box() const override { return host_.box; }
+  const Particles& particles() const override { return host_.particles; }
+  const ContactTable& contacts() const override { return host_.contacts; }
+  double time() const override { return host_.time; }
+  int64_t step_count() const override { return host_.step; }
+  const ChannelEnergy& broken_books() const override { return host_.broken; }
+  double created_energy() const override { return host_.created; }
+  const std::vector<ChannelEnergy>& particle_books() const override { return host_.particle_books; }
 
   // The device's name, for the outputs ("NVIDIA H100 80GB HBM3").
   const std::string& device_name() const { return device_name_; }
@@ -59,16 +59,19 @@ class CudaStepper final : public Stepper {
   void step_on_device();
   void download();
 
-  ContactParams params_;
-  double dt_;
-  Box box_;
-  Particles particles_;
-  ContactTable contacts_;
-  double time_;
-  int64_t step_;
-  ChannelEnergy broken_;
-  double created_;
-  std::vector<ChannelEnergy> particle_books_;
+  // The host copy of the state: what the views show, in step with the device after each run().
+  struct HostState {
+    Particles particles;
+    ContactTable contacts;
+    std::vector<ChannelEnergy> particle_books;
+    ChannelEnergy broken;
+    ContactParams params;
+    Box box;
+    double dt = 0, time = 0, created = 0;
+    int64_t step = 0;
+  };
+  static HostState copy_state(const Stepper& s);
+  HostState host_;
   std::string device_name_;
   std::unique_ptr<Device> dev_;
 };
