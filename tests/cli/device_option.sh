@@ -21,12 +21,12 @@ expect_refused() {
   if [[ $(wc -l <"$w/err") -ne 1 ]] || ! grep -q "^dustagg: error: --device: gpu is not wired into $name yet$" "$w/err"; then
     note "$name: not the one-line refusal: $(cat "$w/err")"; return
   fi
-  if compgen -G "$w/o*" >/dev/null; then note "$name: left output"; return; fi
+  if compgen -G "$w/res*" >/dev/null; then note "$name: left output"; return; fi
   echo "ok: $name -> $(cat "$w/err")"
 }
-expect_refused collide "$bin" collide "$w/a.agg" --velocity 1 -o "$w/o" --device gpu
-expect_refused compress "$bin" compress "$w/a.agg" --phi 0.3 -o "$w/o" --device gpu
-expect_refused sphere "$bin" sphere "$w/a.agg" --radius 5 -o "$w/o.agg" --device gpu
+expect_refused collide "$bin" collide "$w/a.agg" --velocity 1 -o "$w/res" --device gpu
+expect_refused compress "$bin" compress "$w/a.agg" --phi 0.3 -o "$w/res" --device gpu
+expect_refused sphere "$bin" sphere "$w/a.agg" --radius 5 -o "$w/res.agg" --device gpu
 
 "$bin" bench --device tpu --steps 1 >"$w/out" 2>&1 && note "bench --device tpu was accepted"
 "$bin" bench --device cpu --monomers 10 --steps 2 --json >"$w/out" 2>&1 || note "bench --device cpu failed: $(head -c 300 "$w/out")"
