@@ -584,8 +584,8 @@ void CudaStepper::step_on_device() {
   sc.break_d = 2 * p.r1 - p.delta_break;
   sc.touch2 = touch_distance2(p.r1);
 
-  if (d.adjacency_stale) d.rebuild_adjacency();
   if (n == 0) { ++host_.step; host_.time += dt; return; }
+  if (d.adjacency_stale) d.rebuild_adjacency();
 
   // 1. Predictor.
   predict<<<blocks(n), kBlock>>>(n, d.x.get(), d.v.get(), d.f.get(), dt, hdt, sc.box);
