@@ -8,6 +8,7 @@
 
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
+#include "dustagg/cli/device_option.hpp"
 #include "dustagg/collide/collision_run.hpp"
 #include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
@@ -62,6 +63,7 @@ void add_collide_command(CLI::App& app) {
                   "and record when each rule would have stopped")
       ->capture_default_str();
   cmd->add_option("--threads", a->threads, "OpenMP threads");
+  add_cpu_only_device_option(cmd, "collide");
   cmd->add_flag("--force", a->force, "overwrite a finished run or a checkpoint of another run in the directory");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
   cmd->callback([a] {

@@ -7,6 +7,7 @@
 #include "dustagg/build/sphere_cut.hpp"
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
+#include "dustagg/cli/device_option.hpp"
 #include "dustagg/cli/relax_run.hpp"
 #include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
@@ -31,6 +32,7 @@ void add_sphere_command(CLI::App& app) {
   cmd->add_flag("--no-relax", a->no_relax, "write the cut sphere without relaxing it");
   cmd->add_flag("--force", a->force, "start over, discarding a checkpoint (OUTPUT.checkpoint) of this or another run");
   cmd->add_option("--threads", a->threads, "OpenMP threads");
+  add_cpu_only_device_option(cmd, "sphere");
   cmd->add_option("-o,--output", a->out, "output aggregate file (.agg)")->required();
   a->relax.add_to(*cmd);
   cmd->callback([a] {
