@@ -37,7 +37,10 @@ for t in ts:
     r = rs[t]; tm = r["timing_s"]
     print(f"| {t} | {r['wall_s']:.2f} | {tm['neighbor']:.2f} | {tm['contacts']:.2f} | {tm['integration']:.2f} | "
           f"{tm['other']:.3f} | {tm['serial']:.3f} | {100 * r['serial_fraction']:.2f}% | {r0['wall_s'] / r['wall_s']:.2f}x |")
-s = r0["serial_fraction"]
-print(f"\nAmdahl, from the one-thread serial fraction s = {100 * s:.3f}%: " +
+# The serial work grows with the team (merges, balance, border offsets): the largest team's
+# fraction is the conservative one for the projection.
+r_last = rs[ts[-1]]
+s = r_last["serial_fraction"]
+print(f"\nAmdahl, from the serial fraction at {ts[-1]} threads, s = {100 * s:.3f}%: " +
       ", ".join(f"{p} threads {1 / (s + (1 - s) / p):.1f}x" for p in (16, 64, 128)))
 PY

@@ -27,7 +27,10 @@ echo "# $(date -u +%FT%TZ), $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo
 echo "# load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 w=$(mktemp -d)
 contender=""
-stop_contender() { [[ -n $contender ]] && kill "$contender" 2>/dev/null && wait "$contender" 2>/dev/null; contender=""; }
+stop_contender() {
+  if [[ -n $contender ]]; then kill "$contender" 2>/dev/null || true; wait "$contender" 2>/dev/null || true; fi
+  contender=""
+}
 trap 'stop_contender; rm -rf "$w"' EXIT
 
 # variant = label|env|binary|threads

@@ -27,10 +27,10 @@ expect "threads with --threads 2" "$(field "$w/b.json" "['threads']")" 2
 expect "the code block's run record" "$(field "$w/b.json" "['code']['run']['threads_from']")" "--threads 2"
 
 bench -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT
-expect "default wait policy" "$(field "$w/b.json" "['wait_policy']")" "GOMP_SPINCOUNT=20000 (dustagg default)"
+expect "default wait policy" "$(field "$w/b.json" "['wait_policy']")" "GOMP_SPINCOUNT=3000 (dustagg default)"
 bench OMP_WAIT_POLICY=passive
 expect "the user's wait policy" "$(field "$w/b.json" "['wait_policy']")" "OMP_WAIT_POLICY=passive (user)"
-"${clean[@]}" -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT "$bin" bench --monomers 100 --steps 5 | grep -q "barrier wait GOMP_SPINCOUNT=20000" \
+"${clean[@]}" -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT "$bin" bench --monomers 100 --steps 5 | grep -q "barrier wait GOMP_SPINCOUNT=3000" \
   || { echo "the bench's timing breakdown does not show the wait policy"; exit 1; }
 
 # study run --jobs 2: each task gets max(1, CPUs / 2) threads and its outputs say so.

@@ -36,9 +36,9 @@ ThreadBudget task_share(int tasks, const std::string& who);
 // OMP_WAIT_POLICY nor GOMP_SPINCOUNT (a user's setting is kept as it is). Call first in main().
 // Not under an MPI launcher (a rank re-executing itself is not every launcher's business): ranks
 // keep libgomp's default there.
-inline constexpr long kDefaultSpinCount = 20000;
+inline constexpr long kDefaultSpinCount = 3000;
 void ensure_wait_policy(char** argv);
-// "GOMP_SPINCOUNT=20000 (dustagg default)", "OMP_WAIT_POLICY=passive (user)", ...
+// "GOMP_SPINCOUNT=3000 (dustagg default)", "OMP_WAIT_POLICY=passive (user)", ...
 std::string wait_policy_description();
 
 }  // namespace dustagg
