@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "dustagg/collide/collision_run.hpp"
+#include "dustagg/engine/thread_budget.hpp"
 #include "dustagg/io/aggregate_file.hpp"
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/manifest.hpp"
@@ -75,7 +76,7 @@ bool collide(const std::string& a, const std::string& b, const std::string& out,
 PYBIND11_MODULE(_core, m) {
   m.doc() = "dustagg's C++ library in-process (the collision driver); see dustagg.core for the Python side";
   py::register_exception<dustagg::InputError>(m, "InputError", PyExc_ValueError);
-  m.def("set_threads", [](int n) { omp_set_num_threads(n); }, py::arg("threads"), "OpenMP threads of later runs");
+  m.def("set_threads", [](int n) { dustagg::apply_thread_budget(n); }, py::arg("threads"), "OpenMP threads of later runs");
   m.attr("version") = std::string(dustagg::kVersion);
   m.attr("git_revision") = std::string(dustagg::kGitRevision);
   py::class_<dustagg::CollisionConfig>(m, "CollisionConfig", "the options of `dustagg collide` (collide/collision_run.hpp)")
@@ -91,7 +92,10 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("sample_every", &dustagg::CollisionConfig::sample_every)
       .def_readwrite("snapshot_every", &dustagg::CollisionConfig::snapshot_every)
       .def_readwrite("checkpoint_every_s", &dustagg::CollisionConfig::checkpoint_every_s)
-      .def_readwrite("stop_when_separated", &dustagg::CollisionConfig::stop_when_separated)
+      .def_property(
+          "early_end", [](const dustagg::CollisionConfig& c) { return std::string(dustagg::to_string(c.early_end)); },
+          [](dustagg::CollisionConfig& c, const std::string& v) { c.early_end = dustagg::early_end_from_string(v); },
+          "settled-outcome early ends: off, on or shadow (docs/collisions.md)")
       .def_readwrite("progress", &dustagg::CollisionConfig::progress);
   m.def("collide", &collide, py::arg("a"), py::arg("b"), py::arg("output"), py::arg("config"), py::arg("command"),
         "Runs (or resumes) one collision into the directory output; True when finished.");
