@@ -171,7 +171,15 @@ class Study:
 RUN_SPECIFIC = ("wall_s", "particle_steps_per_s", "timing_s", "command", "resumed")
 
 
+def _code_without_run(code):
+    # code.run says how many threads ran and how they waited: not what the run computed (the
+    # results do not depend on it).
+    return {k: v for k, v in code.items() if k != "run"} if isinstance(code, dict) else code
+
+
 def compare_summaries(a, b, ignore=RUN_SPECIFIC):
     """Top-level keys of two summaries (dicts) whose values differ, the run-specific ones aside:
     [] for the same collision (same inputs, options, seed and code)."""
-    return sorted(k for k in set(a) | set(b) if k not in ignore and a.get(k) != b.get(k))
+    def value(s, k):
+        return _code_without_run(s.get(k)) if k == "code" else s.get(k)
+    return sorted(k for k in set(a) | set(b) if k not in ignore and value(a, k) != value(b, k))

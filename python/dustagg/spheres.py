@@ -96,8 +96,13 @@ def render(scenes):
         np.savez(job, **flat)
         env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in [os.path.dirname(os.path.dirname(
             os.path.abspath(__file__))), os.environ.get("PYTHONPATH", "")] if p))
-        r = subprocess.run([xvfb, "-a", "-s", "-screen 0 1600x1200x24", sys.executable, "-m", "dustagg.spheres", job, out],
-                           env=env, capture_output=True, text=True)
+        # xvfb-run can start its client before the X server accepts connections (VTK then aborts):
+        # a transient failure, so the scenes are tried up to three times.
+        for _attempt in range(3):
+            r = subprocess.run([xvfb, "-a", "-s", "-screen 0 1600x1200x24", sys.executable, "-m", "dustagg.spheres", job, out],
+                               env=env, capture_output=True, text=True)
+            if r.returncode == 0 and os.path.exists(out):
+                break
         if r.returncode != 0 or not os.path.exists(out):
             tail = (r.stderr or r.stdout).strip().splitlines()[-1:] or ["no output"]
             raise RuntimeError(f"VTK rendering under xvfb-run failed (exit {r.returncode}): {tail[0]}")

@@ -61,7 +61,8 @@ full_disk "compress" "$bin" compress "$w/b.agg" --phi 0.2 --strain-rate 1e-3 -o 
 [[ -e $w/c_phi0.2.agg ]] && note "full disk: compress left a cell"
 
 # --- a damaged checkpoint ---------------------------------------------------------------------------
-compress=(compress "$w/b.agg" --phi 0.2 --strain-rate 1e-3 --log-every 20 --checkpoint-every 0.002)
+# Long enough (about a second on an idle machine) for checkpoints to be written and the run interrupted.
+compress=(compress "$w/b.agg" --phi 0.3 --strain-rate 1e-4 --log-every 20 --checkpoint-every 0.002)
 "$bin" "${compress[@]}" -o "$w/full" >/dev/null 2>&1 || { echo "FAIL: compress"; exit 1; }
 for case in flip truncate prev; do
   rm -f "$w/$case".*
