@@ -59,7 +59,10 @@ class Planner {
   void add_preparation() {
     const std::string mat = material_path(d_.string());
     std::string phis;
-    for (double phi : s_.filling_factors) phis += (phis.empty() ? "" : ",") + phi_tag(phi);
+    for (double phi : s_.filling_factors) {
+      if (!phis.empty()) phis += ',';
+      phis += phi_tag(phi);
+    }
     bcca_of_.assign(s_.samples + 1, 0);
     compress_of_.assign(s_.samples + 1, 0);
     for (int k = 1; k <= s_.samples; ++k) {
