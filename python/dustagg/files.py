@@ -168,7 +168,7 @@ class Study:
 
 
 # Fields of summary.json that say how fast or how a run was called, not what it computed.
-RUN_SPECIFIC = ("wall_s", "particle_steps_per_s", "timing_s", "command", "resumed")
+RUN_SPECIFIC = ("wall_s", "particle_steps_per_s", "timing_s", "team", "command", "resumed")
 
 
 def _code_without_run(code):

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Shared nodes: the default thread count follows the CPUs the process may run on (its affinity
 # mask), OMP_NUM_THREADS, SLURM_CPUS_PER_TASK or --threads, and every output says which; the
-# barrier wait policy is dustagg's unless the user set one; `study run --jobs 2` gives each task
-# its share of the CPUs. Not timed.
+# barrier wait policy is dustagg's unless the user set one; the team shrinks on shared cores unless
+# OMP_DYNAMIC=false; `study run --jobs 2` gives each task its share of the CPUs. Not timed.
 set -euo pipefail
 bin=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
@@ -32,6 +32,23 @@ bench OMP_WAIT_POLICY=passive
 expect "the user's wait policy" "$(field "$w/b.json" "['wait_policy']")" "OMP_WAIT_POLICY=passive (user)"
 "${clean[@]}" -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT "$bin" bench --monomers 100 --steps 5 | grep -q "barrier wait GOMP_SPINCOUNT=3000" \
   || { echo "the bench's timing breakdown does not show the wait policy"; exit 1; }
+
+# Shared cores: two threads held to one CPU wait on its run queue for each other; the governor
+# notices and tries a smaller team (whether it keeps it is a matter of speed, not tested here),
+# and the results are those of one thread. OMP_DYNAMIC=false keeps the team fixed.
+team_bench() { "${clean[@]}" "$@" taskset -c 0 "$bin" bench --json --monomers 3000 --steps 400 --threads 2 >"$w/t.json"; }
+"${clean[@]}" taskset -c 0 "$bin" bench --json --monomers 3000 --steps 400 --threads 1 >"$w/t1.json"
+team_bench -u OMP_DYNAMIC
+trials=$(field "$w/t.json" "['team']['trials']")
+[[ $trials -ge 1 ]] || { echo "two threads on one CPU: the governor started no trial ($(field "$w/t.json" "['team']"))"; exit 1; }
+expect "team policy" "$(field "$w/t.json" "['team']['policy']")" "adaptive (dustagg default)"
+expect "the code block's team record" "$(field "$w/t.json" "['code']['run']['team']")" "adaptive (dustagg default)"
+expect "state with a governed team" "$(field "$w/t.json" "['state_hash']")" "$(field "$w/t1.json" "['state_hash']")"
+team_bench OMP_DYNAMIC=false
+expect "trials with OMP_DYNAMIC=false" "$(field "$w/t.json" "['team']['trials']")" 0
+expect "team policy with OMP_DYNAMIC=false" "$(field "$w/t.json" "['team']['policy']")" "fixed (OMP_DYNAMIC=false, user)"
+"${clean[@]}" "$bin" bench --monomers 100 --steps 5 | grep -q "team adaptive (dustagg default)" \
+  || { echo "the bench's timing breakdown does not show the team policy"; exit 1; }
 
 # study run --jobs 2: each task gets max(1, CPUs / 2) threads and its outputs say so.
 cpus=$(nproc)

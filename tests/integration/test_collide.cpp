@@ -47,7 +47,7 @@ nlohmann::json read_json(const fs::path& p) {
 
 // The physics part of a summary: everything except wall-clock facts.
 nlohmann::json physics_of(nlohmann::json s) {
-  for (const char* k : {"wall_s", "particle_steps_per_s", "timing_s", "resumed", "command"}) s.erase(k);
+  for (const char* k : {"wall_s", "particle_steps_per_s", "timing_s", "team", "resumed", "command"}) s.erase(k);
   return s;
 }
 

@@ -60,4 +60,22 @@ TEST(ThreadCounts, PeriodicDampedCompression) {
   }
 }
 
+// On shared cores the governor changes the team between steps (engine/team_governor.hpp): a run
+// whose team goes 3, 1, 2, 3, ... every few steps, across contact creation, breaking and the
+// contact sort, gives the bits of a run on one thread.
+TEST(ThreadCounts, TeamChangedBetweenSteps) {
+  auto run_with = [](int threads, bool changing) {
+    ScopedThreads t(threads);
+    System sys = tsupport::bcca_collision(6, 40.0);
+    sys.set_parallel_min(0);
+    if (changing) sys.team_governor().force([](int64_t step, int full) { return 1 + static_cast<int>((step / 7) % full); });
+    sys.run(400);
+    sys.run(600);
+    return sys;
+  };
+  const System one = run_with(1, false);
+  ASSERT_GT(one.counters().contacts_broken, 30);
+  tsupport::expect_same_state(one, run_with(3, true));
+}
+
 }  // namespace

@@ -31,6 +31,7 @@
 #include "dustagg/engine/thread_budget.hpp"
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/manifest.hpp"
+#include "dustagg/io/team_record.hpp"
 
 extern char** environ;
 
@@ -234,7 +235,8 @@ nlohmann::json run_bench(const BenchArgs& a) {
             {"output", tm.output},
             {"other", std::max(0.0, wall - steps_timed)},
             {"serial", serial}}},
-          {"serial_fraction", serial / wall}};
+          {"serial_fraction", serial / wall},
+          {"team", team_json(tm.team)}};
 }
 
 void print_bench(const nlohmann::json& r) {
@@ -243,6 +245,10 @@ void print_bench(const nlohmann::json& r) {
              r["threads"].get<int>(), r["spatial_sort"].get<bool>() ? "" : " (not sorted)");
   fmt::print("  threads from {}; barrier wait {}; contention: {}\n", r["threads_from"].get<std::string>(),
              r["wait_policy"].get<std::string>(), r["contention"].get<std::string>());
+  const auto& team = r["team"];
+  fmt::print("  team {}: fewer threads for {:.3f} s ({} trials, {} kept, {} probes; last run-queue wait {:.0f}%)\n",
+             team["policy"].get<std::string>(), team["reduced_s"].get<double>(), team["trials"].get<long>(),
+             team["reductions"].get<long>(), team["probes"].get<long>(), 100 * team["last_run_queue_wait"].get<double>());
   fmt::print("  particle-steps/s  {:.4e}\n  steps/s           {:.1f}\n  wall              {:.3f} s (cpu {:.3f} s)\n",
              r["particle_steps_per_s"].get<double>(), r["steps_per_s"].get<double>(), wall, r["cpu_s"].get<double>());
   const auto& t = r["timing_s"];

@@ -12,6 +12,7 @@
 #include "dustagg/collide/collision_run.hpp"
 #include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
+#include "dustagg/io/team_record.hpp"
 
 namespace fs = std::filesystem;
 
@@ -30,6 +31,7 @@ void print_timing_breakdown(const std::string& summary_path) {
   tm.integration = t.value("integration", 0.0);
   tm.analysis = t.value("analysis", 0.0);
   tm.output = t.value("output", 0.0);
+  if (j.contains("team")) tm.team = team_from_json(j["team"]);
   if (tm.total() > 0) fmt::print(stderr, "{}\n", timing_breakdown(tm));
 }
 }  // namespace

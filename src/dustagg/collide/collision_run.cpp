@@ -22,6 +22,7 @@
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/manifest.hpp"
 #include "dustagg/io/progress_line.hpp"
+#include "dustagg/io/team_record.hpp"
 #include "dustagg/io/vtk.hpp"
 
 namespace fs = std::filesystem;
@@ -505,6 +506,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
                                    std::max(1e-9, wall - st.wall_s)},
       {"timing_s", {{"neighbor", tm.neighbor}, {"contacts", tm.contacts}, {"integration", tm.integration},
                     {"analysis", tm.analysis}, {"output", tm.output}}},
+      {"team", team_json(tm.team)},
       {"resumed", resumed},
   };
   write_text_atomically((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");

@@ -116,7 +116,8 @@ void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
 
   // One pass: each part appends the rows of its particles (ascending i) to its own buffer; the
   // buffers are then concatenated in part order.
-  const int nparts = n > parallel_min_ ? std::max(1, omp_get_max_threads()) : 1;
+  int nparts = n > parallel_min_ ? std::max(1, omp_get_max_threads()) : 1;
+  if (team_limit_ > 0) nparts = std::min(nparts, team_limit_);
   if (parts_.size() < static_cast<std::size_t>(nparts)) parts_.resize(static_cast<std::size_t>(nparts));
   start_.assign(n + 1, 0);
   auto build_rows = [&](int k) {

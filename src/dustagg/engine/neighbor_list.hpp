@@ -18,6 +18,8 @@ class NeighborList {
   // Lists of at most this many particles are built on one thread (tests lower it to exercise the
   // parallel build on small systems; the list does not depend on it).
   void set_parallel_min(std::size_t n) { parallel_min_ = n; }
+  // At most this many threads build the list (the step's team on shared cores); 0: no limit.
+  void set_team_limit(int threads) { team_limit_ = threads; }
   double cutoff() const { return cutoff_; }
   double skin() const { return skin_; }
 
@@ -46,6 +48,7 @@ class NeighborList {
   void build_brute_force(const std::vector<Vec3>& x, const Box& box);
   double cutoff_ = 0, skin_ = 0;
   std::size_t parallel_min_ = kParallelMin;
+  int team_limit_ = 0;
   bool valid_ = false;
   long builds_ = 0;
   double serial_seconds_ = 0;

@@ -32,8 +32,20 @@ void System::set_box(double L, double Ldot) {
 
 // Small systems run on one thread: forking a team for a few hundred particles costs more than it
 // saves (kParallelMin). The results do not depend on this choice.
-int System::team_size() const {
+int System::full_team() const {
   return particles_.size() > parallel_min_ ? std::max(1, omp_get_max_threads()) : 1;
+}
+
+int System::team_size() const {
+  const int full = full_team();
+  return governed_team_ > 0 ? std::min(governed_team_, full) : full;
+}
+
+// Only between steps: a step's predictor, contact phase and corrector must see one partition.
+int System::govern_team() {
+  governed_team_ = governor_.team_for(step_, full_team(), static_cast<double>(particles_.size() + contacts_.size()), timers_.team);
+  neighbors_.set_team_limit(governed_team_);
+  return team_size();
 }
 
 // Without a periodic box no contact has an image shift; a table carried over from a periodic cell
@@ -87,7 +99,7 @@ void System::run(int64_t nsteps) {
   if (nsteps <= 0) return;
   const std::size_t n = particles_.size();
   if (torque_new_.size() != n) throw std::logic_error("System::step before initialize");
-  const int nparts = team_size();
+  int nparts = govern_team();
   prepare_scratch(nparts);
   predict<false>(nparts);
   for (int64_t k = 0; k < nsteps; ++k) {
@@ -102,6 +114,7 @@ void System::run(int64_t nsteps) {
     // uninterrupted one.
     if (step_ % kContactSortInterval == 0 && !contacts_sorted()) sort_contacts();
     if (k + 1 < nsteps) {
+      nparts = govern_team();
       prepare_scratch(nparts);
       predict<true>(nparts);
     } else {

@@ -10,6 +10,7 @@
 #include "dustagg/engine/neighbor_list.hpp"
 #include "dustagg/engine/particles.hpp"
 #include "dustagg/engine/stepper.hpp"
+#include "dustagg/engine/team_governor.hpp"
 #include "dustagg/engine/timers.hpp"
 #include "dustagg/physics/contact_law.hpp"
 
@@ -48,6 +49,10 @@ class System final : public Stepper {
   const StepTimers& timers() const { return timers_; }
   StepTimers& timers() { return timers_; }
   const NeighborList& neighbors() const { return neighbors_; }
+  // How run() sizes its team between steps on shared cores (engine/team_governor.hpp); tests
+  // force schedules on it.
+  TeamGovernor& team_governor() { return governor_; }
+  const TeamGovernor& team_governor() const { return governor_; }
 
   // Systems of at most this many particles step on one thread (kParallelMin by default). Results do
   // not depend on it; tests lower it so that small systems exercise the multi-threaded paths.
@@ -153,7 +158,10 @@ class System final : public Stepper {
     uint32_t entry;  // index in the neighbour list
   };
 
+  // The team a step may use: its threads (one for small systems), then as the governor allows.
+  int full_team() const;
   int team_size() const;
+  int govern_team();
   void clear_shifts_if_open();
   void prepare_scratch(int nth);
   template <bool kCorrectFirst>
@@ -187,6 +195,8 @@ class System final : public Stepper {
   Particles particles_;
   ContactTable contacts_;
   NeighborList neighbors_;
+  TeamGovernor governor_;
+  int governed_team_ = 0;  // the governor's team for the current step; 0: the full team
   StepTimers timers_;
   Counters counters_;
   double time_ = 0;

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -100,6 +101,31 @@ std::string wait_policy_description() {
   if (!s.empty()) return s + " (user)";
   if (under_mpi_launcher()) return "libgomp default (under an MPI launcher)";
   return "libgomp default";
+}
+
+namespace {
+// OMP_DYNAMIC as the OpenMP specification spells it (true/false, any case); unset or other: -1.
+int omp_dynamic_setting() {
+  const char* v = std::getenv("OMP_DYNAMIC");
+  if (!v) return -1;
+  std::string s(v);
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  s.erase(0, s.find_first_not_of(" \t"));
+  s.erase(s.find_last_not_of(" \t") + 1);
+  if (s == "false") return 0;
+  if (s == "true") return 1;
+  return -1;
+}
+}  // namespace
+
+bool adaptive_team_allowed() { return omp_dynamic_setting() != 0; }
+
+std::string team_policy_description() {
+  switch (omp_dynamic_setting()) {
+    case 0: return "fixed (OMP_DYNAMIC=false, user)";
+    case 1: return "adaptive (OMP_DYNAMIC=true, user: libgomp may also shrink teams by the load average)";
+    default: return "adaptive (dustagg default)";
+  }
 }
 
 }  // namespace dustagg

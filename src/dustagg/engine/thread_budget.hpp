@@ -41,4 +41,11 @@ void ensure_wait_policy(char** argv);
 // "GOMP_SPINCOUNT=3000 (dustagg default)", "OMP_WAIT_POLICY=passive (user)", ...
 std::string wait_policy_description();
 
+// Whether a run's team may shrink while its cores are shared (engine/team_governor.hpp): yes
+// unless the user set OMP_DYNAMIC=false, OpenMP's own switch for whether the implementation may
+// adjust team sizes. Results do not depend on it.
+bool adaptive_team_allowed();
+// "adaptive (dustagg default)", "fixed (OMP_DYNAMIC=false, user)", ...
+std::string team_policy_description();
+
 }  // namespace dustagg

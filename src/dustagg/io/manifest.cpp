@@ -72,7 +72,8 @@ nlohmann::json code_json() {
           {"build", {{"march", DUSTAGG_BUILD_MARCH}, {"vector_options", DUSTAGG_BUILD_VECTOR_OPTIONS}, {"compiler", __VERSION__}}},
           {"run", {{"threads", current_thread_budget().threads},
                    {"threads_from", current_thread_budget().reason},
-                   {"wait_policy", wait_policy_description()}}}};
+                   {"wait_policy", wait_policy_description()},
+                   {"team", team_policy_description()}}}};
 }
 
 nlohmann::json references_json() {
