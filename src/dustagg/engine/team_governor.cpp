@@ -94,6 +94,8 @@ bool TeamGovernor::close_window(double now, TeamWindow& w) {
 }
 
 void TeamGovernor::switch_to(Phase phase, int team, double now) {
+  warming_ = phase != phase_ || team != team_;
+  if (warming_) shared_windows_ = 0;
   phase_ = phase;
   team_ = team;
   if (!open_window(now)) adaptive_ = false;
@@ -112,6 +114,7 @@ int TeamGovernor::team_for(int64_t step, int full, double work, TeamStats& stats
     trial_at_ = 0;
     last_call_ = now;
     switch_to(Phase::full, full, now);
+    warming_ = true;
     return team_;
   }
   if (team_ < full_) stats.reduced_s += now - last_call_;
@@ -125,12 +128,16 @@ int TeamGovernor::team_for(int64_t step, int full, double work, TeamStats& stats
     switch_to(phase_, team_, now);
     return team_;
   }
+  if (warming_) {  // the window after a start or a switch: threads still being placed on cores
+    switch_to(phase_, team_, now);
+    return team_;
+  }
   const double rate = window_work_ / w.wall_s;
   double worst = 0;
   for (const double s : w.wait_s) worst = std::max(worst, s / w.wall_s);
   stats.last_wait = worst;
   if (trace_) {
-    static const char* const kPhase[] = {"full", "trial", "reduced", "probe"};
+    static const char* const kPhase[] = {"full", "trial", "recheck", "reduced", "probe"};
     std::fprintf(stderr, "dustagg team: %s window, %d thread(s), %.4g work/s, worst run-queue wait %.3f\n",
                  kPhase[static_cast<int>(phase_)], team_, rate, worst);
   }
@@ -138,7 +145,11 @@ int TeamGovernor::team_for(int64_t step, int full, double work, TeamStats& stats
     case Phase::full: {
       full_rate_ = rate;
       const int smaller = team_after_window(w);
-      if (smaller < team_ && now >= trial_at_) {
+      // Two windows in a row: a thread placed on its partner's CPU after a serial stretch waits
+      // for one window, until the kernel's balancer moves it; a job beside us stays.
+      shared_windows_ = smaller < team_ ? shared_windows_ + 1 : 0;
+      if (shared_windows_ >= 2 && now >= trial_at_) {
+        shared_windows_ = 0;
         reduced_team_ = smaller;
         ++stats.trials;
         switch_to(Phase::trial, smaller, now);
@@ -147,12 +158,18 @@ int TeamGovernor::team_for(int64_t step, int full, double work, TeamStats& stats
       break;
     }
     case Phase::trial:
-      if (runs_faster(rate, full_rate_)) {
-        reduced_rate_ = rate;
+      reduced_rate_ = rate;
+      switch_to(Phase::recheck, full_, now);
+      return team_;
+    case Phase::recheck:
+      // Kept only if faster than the full team both before and after it: a slow window of the full
+      // team (a burst of some other process, a migration) then does not shrink the team.
+      if (runs_faster(reduced_rate_, std::max(full_rate_, rate))) {
         ++stats.reductions;
         probe_at_ = now + probe_backoff_;
-        switch_to(Phase::reduced, team_, now);
+        switch_to(Phase::reduced, reduced_team_, now);
       } else {
+        full_rate_ = rate;
         trial_at_ = now + trial_backoff_;
         trial_backoff_ = std::min(2 * trial_backoff_, kMaxBackoffSeconds);
         switch_to(Phase::full, full_, now);

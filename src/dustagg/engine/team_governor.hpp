@@ -40,9 +40,11 @@ inline bool runs_faster(double candidate, double incumbent) { return candidate >
 
 // Run-queue waits say that the cores are shared, not that a smaller team would be faster: beside
 // niced jobs the threads wait a little at every wake-up yet the full team keeps most of its speed.
-// So the waits only start a trial: one window on the smaller team, kept if it stepped faster than
-// the full team's last window. A reduced team tries the full team again (a probe) after a
+// So the waits only start a trial: a window on the smaller team between two of the full team,
+// kept if it stepped faster than both; two windows in a row must show the waits to start one. A
+// reduced team tries the full team again (a probe) after a
 // back-off, and a rejected trial delays the next one; both back-offs double while they fail.
+// Each phase's first window is a warm-up and decides nothing.
 class TeamGovernor {
  public:
   static constexpr double kWindowSeconds = 0.05;
@@ -62,7 +64,7 @@ class TeamGovernor {
   bool adaptive() const { return adaptive_; }
 
  private:
-  enum class Phase { full, trial, reduced, probe };
+  enum class Phase { full, trial, recheck, reduced, probe };
   bool open_window(double now);
   bool close_window(double now, TeamWindow& w);
   void switch_to(Phase phase, int team, double now);
@@ -70,6 +72,11 @@ class TeamGovernor {
   bool trace_ = false;  // DUSTAGG_TEAM_TRACE=1: each window on stderr (diagnosis of a shared node)
   std::function<int(int64_t, int)> schedule_;
   Phase phase_ = Phase::full;
+  // The first window after a start or a switch is not used: its threads are still being placed on
+  // cores (after a serial stretch both may wake on one CPU, and the waits of those few
+  // milliseconds would start a trial on an idle node).
+  bool warming_ = true;
+  int shared_windows_ = 0;  // consecutive full-team windows whose waits said the cores are shared
   int full_ = 0, team_ = 0, reduced_team_ = 1;
   double window_start_ = 0, window_work_ = 0, last_call_ = 0;
   int window_steps_ = 0;
