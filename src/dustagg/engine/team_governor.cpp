@@ -110,7 +110,8 @@ int TeamGovernor::team_for(int64_t step, int full, double work, TeamStats& stats
   const double now = omp_get_wtime();
   if (full != full_ || team_ == 0) {  // a new run or a new budget: start from the full team
     full_ = full;
-    probe_backoff_ = trial_backoff_ = kFirstBackoffSeconds;
+    probe_backoff_ = kFirstProbeSeconds;
+    trial_backoff_ = kFirstTrialBackoffSeconds;
     trial_at_ = 0;
     last_call_ = now;
     switch_to(Phase::full, full, now);
@@ -121,7 +122,10 @@ int TeamGovernor::team_for(int64_t step, int full, double work, TeamStats& stats
   last_call_ = now;
   window_work_ += work;
   ++window_steps_;
-  if (now - window_start_ < kWindowSeconds || window_steps_ < kWindowSteps) return team_;
+  // A trial and its recheck compare speeds, and the other job's threads take a while to settle
+  // into their new share of the cores after a switch: longer windows there.
+  const double window = (phase_ == Phase::trial || phase_ == Phase::recheck) && !warming_ ? kCompareSeconds : kWindowSeconds;
+  if (now - window_start_ < window || window_steps_ < kWindowSteps) return team_;
 
   TeamWindow w;
   if (!close_window(now, w)) {  // the pool's threads changed under us: measure afresh
@@ -186,7 +190,8 @@ int TeamGovernor::team_for(int64_t step, int full, double work, TeamStats& stats
     case Phase::probe:
       if (runs_faster(rate, reduced_rate_)) {  // the other job has gone: the full team again
         full_rate_ = rate;
-        probe_backoff_ = trial_backoff_ = kFirstBackoffSeconds;
+        probe_backoff_ = kFirstProbeSeconds;
+    trial_backoff_ = kFirstTrialBackoffSeconds;
         trial_at_ = 0;
         switch_to(Phase::full, full_, now);
       } else {

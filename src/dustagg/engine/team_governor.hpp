@@ -48,8 +48,12 @@ inline bool runs_faster(double candidate, double incumbent) { return candidate >
 class TeamGovernor {
  public:
   static constexpr double kWindowSeconds = 0.05;
+  static constexpr double kCompareSeconds = 0.15;
   static constexpr int kWindowSteps = 2;
-  static constexpr double kFirstBackoffSeconds = 2.0;
+  // The first probe of a reduced team after 2 s; a rejected trial is tried again sooner (the
+  // other job's threads may not have settled into their share yet), both doubling up to 64 s.
+  static constexpr double kFirstProbeSeconds = 2.0;
+  static constexpr double kFirstTrialBackoffSeconds = 0.5;
   static constexpr double kMaxBackoffSeconds = 64.0;
 
   // Adaptive unless the user's OMP_DYNAMIC=false says otherwise (team_policy, thread_budget.hpp)
@@ -81,8 +85,8 @@ class TeamGovernor {
   double window_start_ = 0, window_work_ = 0, last_call_ = 0;
   int window_steps_ = 0;
   double full_rate_ = 0, reduced_rate_ = 0;  // work per second of each team's last window
-  double probe_at_ = 0, probe_backoff_ = kFirstBackoffSeconds;
-  double trial_at_ = 0, trial_backoff_ = kFirstBackoffSeconds;
+  double probe_at_ = 0, probe_backoff_ = kFirstProbeSeconds;
+  double trial_at_ = 0, trial_backoff_ = kFirstTrialBackoffSeconds;
   std::vector<uint64_t> wait0_ns_;
   std::vector<long> tid0_;
 };
