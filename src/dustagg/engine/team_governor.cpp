@@ -149,10 +149,10 @@ int TeamGovernor::team_for(int64_t step, int full, double work, TeamStats& stats
     case Phase::full: {
       full_rate_ = rate;
       const int smaller = team_after_window(w);
-      // Two windows in a row: a thread placed on its partner's CPU after a serial stretch waits
-      // for one window, until the kernel's balancer moves it; a job beside us stays.
+      // Several windows in a row: a thread placed on its partner's CPU after a serial stretch
+      // waits until the kernel's balancer moves it; a job beside us stays.
       shared_windows_ = smaller < team_ ? shared_windows_ + 1 : 0;
-      if (shared_windows_ >= 2 && now >= trial_at_) {
+      if (shared_windows_ >= kSharedWindows && now >= trial_at_) {
         shared_windows_ = 0;
         reduced_team_ = smaller;
         ++stats.trials;

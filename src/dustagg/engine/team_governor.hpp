@@ -41,7 +41,7 @@ inline bool runs_faster(double candidate, double incumbent) { return candidate >
 // Run-queue waits say that the cores are shared, not that a smaller team would be faster: beside
 // niced jobs the threads wait a little at every wake-up yet the full team keeps most of its speed.
 // So the waits only start a trial: a window on the smaller team between two of the full team,
-// kept if it stepped faster than both; two windows in a row must show the waits to start one. A
+// kept if it stepped faster than both; kSharedWindows windows in a row must show the waits to start one. A
 // reduced team tries the full team again (a probe) after a
 // back-off, and a rejected trial delays the next one; both back-offs double while they fail.
 // Each phase's first window is a warm-up and decides nothing.
@@ -49,6 +49,9 @@ class TeamGovernor {
  public:
   static constexpr double kWindowSeconds = 0.05;
   static constexpr double kCompareSeconds = 0.15;
+  // Full-team windows in a row that must show the waits before a trial (after a serial stretch
+  // the kernel may keep both threads on one CPU for up to ~0.2 s: see docs/performance.md).
+  static constexpr int kSharedWindows = 3;
   static constexpr int kWindowSteps = 2;
   // The first probe of a reduced team after 2 s; a rejected trial is tried again sooner (the
   // other job's threads may not have settled into their share yet), both doubling up to 64 s.
