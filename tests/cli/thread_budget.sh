@@ -36,8 +36,8 @@ expect "the user's wait policy" "$(field "$w/b.json" "['wait_policy']")" "OMP_WA
 # Shared cores: two threads held to one CPU wait on its run queue for each other; the governor
 # notices and tries a smaller team (whether it keeps it is a matter of speed, not tested here),
 # and the results are those of one thread. OMP_DYNAMIC=false keeps the team fixed.
-team_bench() { "${clean[@]}" "$@" taskset -c 0 "$bin" bench --json --monomers 3000 --steps 400 --threads 2 >"$w/t.json"; }
-"${clean[@]}" taskset -c 0 "$bin" bench --json --monomers 3000 --steps 400 --threads 1 >"$w/t1.json"
+team_bench() { "${clean[@]}" "$@" taskset -c 0 "$bin" bench --json --monomers 3000 --steps 1500 --threads 2 >"$w/t.json"; }
+"${clean[@]}" taskset -c 0 "$bin" bench --json --monomers 3000 --steps 1500 --threads 1 >"$w/t1.json"
 team_bench -u OMP_DYNAMIC
 trials=$(field "$w/t.json" "['team']['trials']")
 [[ $trials -ge 1 ]] || { echo "two threads on one CPU: the governor started no trial ($(field "$w/t.json" "['team']"))"; exit 1; }
