@@ -24,6 +24,7 @@ import numpy as np  # noqa: E402
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import dustagg_io  # noqa: E402
 import report_pictures  # noqa: E402
+import report_sensitivity  # noqa: E402
 
 PHI_MAX = math.sqrt(2) * math.pi / 6
 
@@ -379,6 +380,11 @@ def main(argv):
     bound_only = not results.get("m_v1_g") and bool(results.get("m_v1_lower_g"))
     name, disk = fig_disk(out, bound_only)
     figs.append((name, "Disk application: collision velocity of equal-sized aggregates against v_bounce(R)."))
+    sensitivity = report_sensitivity.load(d)
+    if sensitivity:
+        figs.insert(0, (report_sensitivity.fig_forest(sensitivity, out),
+                        "Sensitivity: the threshold of each variant (logistic MLE with its profile 68% interval, the "
+                        "paper's interpolation with its bootstrap 16-84% interval)."))
     # The pictures (report_pictures.py): a title each, and a caption naming the runs drawn.
     pictures = report_pictures.all_pictures(d, out, study, results)
     runs = rows(db, "SELECT COUNT(*) n, SUM(outcome='stick') s, SUM(outcome='bounce') b, SUM(outcome='fragment') f, "
@@ -400,6 +406,9 @@ def main(argv):
                  f"<td>{pa['fit']['sigma_log_dex'] if pa['fit']['sigma_log_dex'] is not None else '-'}</td>"
                  f"<td>{nth}/{len(pa['thresholds'])}</td></tr>")
     h.append("</table>")
+    if sensitivity:
+        h.append("<h2>Sensitivity to the model's choices (docs/sensitivity.md)</h2>")
+        h.append(report_sensitivity.html_table(sensitivity))
     if coord:
         h.append("<h2>Coordination</h2><table><tr><th>phi</th><th>R (r1)</th><th>samples</th><th>mean n_c</th><th>sd</th>"
                  "<th>Arakawa+19 (cell)</th></tr>")

@@ -18,6 +18,7 @@
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/study/collect.hpp"
 #include "dustagg/study/runner.hpp"
+#include "dustagg/study/sensitivity.hpp"
 #include "dustagg/study/slurm.hpp"
 
 namespace fs = std::filesystem;
@@ -58,6 +59,7 @@ void validate_grid(const StudySpec& s, const std::string& file) {
 StudySpec prepare_directory(const std::string& file, const std::string& dir, bool force) {
   const StudySpec spec = read_study_file(file);
   validate_grid(spec, file);
+  for (const StudyVariant& v : spec.variants) validate_grid(v.spec, file + " (variant " + v.name + ")");
   const std::string resolved = study_json(spec).dump(2) + "\n";
   const fs::path recorded = fs::path(dir) / "study.json";
   if (fs::exists(recorded) && read_text(recorded.string()) != resolved && !force)
@@ -68,6 +70,10 @@ StudySpec prepare_directory(const std::string& file, const std::string& dir, boo
   write_text_atomically(recorded.string(), resolved);
   write_text_atomically((fs::path(dir) / "study.toml").string(), read_text(file));
   write_text_atomically(material_path(dir), material_toml(spec.material));
+  for (const StudyVariant& v : spec.variants) {
+    fs::create_directories(fs::path(variant_dir(dir, v.name)) / "prep");
+    write_text_atomically(material_path(variant_dir(dir, v.name)), material_toml(v.spec.material));
+  }
   return spec;
 }
 
@@ -87,6 +93,12 @@ void print_collect(const CollectReport& r, const std::string& dir) {
                r.shadow_outcome_changes);
   if (r.results.contains("m_v1_g"))
     for (const auto& [phi, m] : r.results["m_v1_g"].items()) fmt::print("  phi {}: m_v1 = {:.3e} g\n", phi, m.get<double>());
+  if (!r.sensitivity.is_null()) {
+    fmt::print("  variants: {} collisions ({} missing), {:.4g} particle-steps; {} and {}\n", r.variant_collisions,
+               r.variant_missing, r.particle_steps_variants, (fs::path(dir) / "sensitivity.json").string(),
+               (fs::path(dir) / "sensitivity.csv").string());
+    fmt::print("{}", sensitivity_table(r.sensitivity));
+  }
 }
 }  // namespace
 

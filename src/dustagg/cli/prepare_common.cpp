@@ -13,6 +13,7 @@ void RelaxArgs::add_to(CLI::App& cmd) {
   cmd.add_option("--relax-min", min, "minimum relaxation time, t_c (default 5e3)");
   cmd.add_option("--relax-max", max, "maximum relaxation time, t_c (default 2e5)");
   cmd.add_option("--relax-ke", ke, "kinetic energy per monomer at rest, F_c delta_c (default 1e-3; PHYSICS.md A19 suggests 1e-6)");
+  cmd.add_option("--relax-damping", damping, "k_n of the relaxation damping (default 0.01; PHYSICS.md 4, A3)");
 }
 
 RelaxOptions RelaxArgs::resolve() const {
@@ -21,6 +22,7 @@ RelaxOptions RelaxArgs::resolve() const {
   if (min >= 0) o.min_time = min;
   if (max >= 0) o.max_time = max;
   if (ke >= 0) o.ke_per_monomer = ke;
+  if (damping >= 0) o.damping = damping;
   return o;
 }
 

@@ -17,7 +17,7 @@ namespace dustagg::cli {
 // --relax-* options of PHYSICS.md 6.6 (A19) and --relax-fast for tests.
 struct RelaxArgs {
   bool fast = false;
-  double stable = -1, min = -1, max = -1, ke = -1;  // < 0: the default (or --relax-fast's)
+  double stable = -1, min = -1, max = -1, ke = -1, damping = -1;  // < 0: the default (or --relax-fast's)
   void add_to(CLI::App& cmd);
   RelaxOptions resolve() const;
 };

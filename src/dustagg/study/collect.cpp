@@ -14,6 +14,7 @@
 #include "dustagg/io/atomic_file.hpp"
 #include "dustagg/io/manifest.hpp"
 #include "dustagg/study/analysis.hpp"
+#include "dustagg/study/sensitivity.hpp"
 #include "dustagg/study/tasks.hpp"
 
 namespace fs = std::filesystem;
@@ -69,11 +70,15 @@ double num(const nlohmann::json& j, const char* a, const char* b = nullptr) {
 
 }  // namespace
 
-CollectReport collect_study(const StudySpec& spec, const std::string& dir) {
-  const auto tasks = plan_study(spec, dir);
+namespace {
+
+// One study's (the baseline's or a variant's) tasks into `out`: results.sqlite, .csv, .json.
+CollectReport collect_one(const StudySpec& spec, const std::vector<StudyTask>& tasks, const std::string& out,
+                          std::vector<CollisionRecord>& records) {
   const MaterialConstants mc = derive_constants(spec.material);
   CollectReport rep;
-  const std::string db_path = (fs::path(dir) / "results.sqlite").string();
+  fs::create_directories(out);
+  const std::string db_path = (fs::path(out) / "results.sqlite").string();
   Db db(db_path);
   db.exec("CREATE TABLE IF NOT EXISTS collisions (phi REAL, radius_r1 REAL, v_m_per_s REAL, sample INTEGER, "
           "monomers_1 INTEGER, monomers_2 INTEGER, mass_g REAL, f_gro REAL, f_gro_footnote REAL, outcome TEXT, "
@@ -86,7 +91,6 @@ CollectReport collect_study(const StudySpec& spec, const std::string& dir) {
   db.exec("BEGIN");
   Stmt ins(db.get(), "INSERT OR REPLACE INTO collisions VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
   Stmt sph(db.get(), "INSERT OR REPLACE INTO spheres VALUES (?,?,?,?,?,?,?)");
-  std::vector<CollisionRecord> records;
   std::ostringstream csv;
   csv << "phi,radius_r1,v_m_per_s,sample,monomers_1,monomers_2,mass_g,f_gro,f_gro_footnote,outcome,energy_error_rel,"
          "compression_efficiency,transition_efficiency,stretching_dissipation_ratio,run_dir\n";
@@ -139,7 +143,7 @@ CollectReport collect_study(const StudySpec& spec, const std::string& dir) {
     }
   }
   db.exec("COMMIT");
-  write_text_atomically((fs::path(dir) / "results.csv").string(), csv.str());
+  write_text_atomically((fs::path(out) / "results.csv").string(), csv.str());
   rep.results = analyse_study(spec, records);
   rep.results["study"] = spec.name;
   rep.results["code"] = code_json();
@@ -150,7 +154,41 @@ CollectReport collect_study(const StudySpec& spec, const std::string& dir) {
     rep.results["shadow_early_end"] = {{"runs", rep.shadow_runs},
                                        {"particle_steps_with_early_ends", rep.particle_steps_early_end},
                                        {"outcomes_changed", rep.shadow_outcome_changes}};
-  write_text_atomically((fs::path(dir) / "results.json").string(), rep.results.dump(2) + "\n");
+  write_text_atomically((fs::path(out) / "results.json").string(), rep.results.dump(2) + "\n");
+  return rep;
+}
+
+}  // namespace
+
+CollectReport collect_study(const StudySpec& spec, const std::string& dir) {
+  std::vector<StudyRuns> studies(1);
+  studies[0].name = "baseline";
+  studies[0].samples = spec.samples;
+  CollectReport rep = collect_one(spec, plan_one_study(spec, dir, ""), dir, studies[0].runs);
+  if (spec.variants.empty()) return rep;
+  // Each variant as a study of its own under DIR/variants/NAME, then the comparison in DIR.
+  for (const StudyVariant& v : spec.variants) {
+    StudyRuns s;
+    s.name = v.name;
+    s.changed = v.changed;
+    s.shares = v.shares;
+    s.samples = v.spec.samples;
+    const CollectReport r = collect_one(v.spec, plan_one_study(spec, dir, v.name), variant_dir(dir, v.name), s.runs);
+    rep.variant_collisions += r.collisions;
+    rep.variant_missing += r.missing;
+    rep.particle_steps_variants += r.particle_steps;
+    studies.push_back(std::move(s));
+  }
+  SensitivityOptions so;
+  so.f_threshold = spec.threshold;
+  so.fit_v_max_m_s = spec.fit_v_max_m_s;
+  so.bootstrap = spec.bootstrap;
+  so.seed = spec.seed;
+  rep.sensitivity = analyse_sensitivity(studies, so);
+  rep.sensitivity["study"] = spec.name;
+  rep.sensitivity["code"] = code_json();
+  write_text_atomically((fs::path(dir) / "sensitivity.json").string(), rep.sensitivity.dump(2) + "\n");
+  write_text_atomically((fs::path(dir) / "sensitivity.csv").string(), sensitivity_csv(rep.sensitivity));
   return rep;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Gathers a study directory into results.sqlite (one row per collision, one per sphere; rows are
 // keyed by their grid point, so collecting twice never duplicates), a CSV export, and the
-// analyses of PHYSICS.md 8.1-8.4 as results.json.
+// analyses of PHYSICS.md 8.1-8.4 as results.json; with [variants], the same per variant and the
+// sensitivity analysis (study/sensitivity.hpp).
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -16,7 +17,12 @@ struct CollectReport {
   // would have cost had each stopped where its settle rule fired (else at t_end).
   double particle_steps = 0, particle_steps_early_end = 0;
   std::size_t shadow_runs = 0, shadow_outcome_changes = 0;
-  nlohmann::json results;  // what results.json holds
+  nlohmann::json results;  // what results.json holds (the baseline's)
+  // With [variants]: their collisions (each variant's results under DIR/variants/NAME) and the
+  // comparison written to DIR/sensitivity.json and .csv.
+  std::size_t variant_collisions = 0, variant_missing = 0;
+  double particle_steps_variants = 0;
+  nlohmann::json sensitivity;
 };
 
 CollectReport collect_study(const StudySpec& spec, const std::string& dir);

@@ -2,8 +2,11 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
+#include <sstream>
 
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/material_file.hpp"
@@ -59,7 +62,10 @@ struct Reader {
     if (!std::isfinite(v)) throw InputError(where(table, key), "must be finite");
     return v;
   }
-  double positive(const toml::table& t, const std::string& table, const std::string& key, double def, bool required = false) const {
+  // unset_allowed: an absent key keeps `def` even when it is not positive (a "not set" marker).
+  double positive(const toml::table& t, const std::string& table, const std::string& key, double def, bool required = false,
+                  bool unset_allowed = false) const {
+    if (unset_allowed && !t.get(key)) return def;
     const double v = number(t, table, key, def, required);
     if (!(v > 0)) throw InputError(where(table, key), "must be positive");
     return v;
@@ -118,15 +124,12 @@ std::vector<double> paper_velocity_grid(int count, double base, double step) {
   return v;
 }
 
-StudySpec read_study_file(const std::string& path) {
-  toml::table root;
-  try {
-    root = toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw InputError(path + ":" + std::to_string(e.source().begin.line), "not valid TOML: " + std::string(e.description()));
-  }
+namespace {
+
+// The study tables of `root` (no [variants]); `path` names the file (and variant) in errors.
+StudySpec parse_study(const toml::table& root, const std::string& path) {
   Reader r{path};
-  r.check_keys(root, "top level", {"study", "material", "grid", "preparation", "collision", "analysis"});
+  r.check_keys(root, "top level", {"study", "material", "grid", "preparation", "collision", "analysis", "variants"});
   StudySpec s;
   const auto& st = r.sub(root, "study", true);
   r.check_keys(st, "study", {"name", "seed", "samples", "bcca_monomers", "material_preset"});
@@ -178,9 +181,12 @@ StudySpec read_study_file(const std::string& path) {
   if (s.velocities_m_s.empty()) throw InputError(r.where("grid", "velocities_m_per_s"), "empty grid");
 
   const auto& p = r.sub(root, "preparation", false);
-  r.check_keys(p, "preparation", {"strain_rate", "relax_fast"});
+  r.check_keys(p, "preparation", {"strain_rate", "relax_fast", "damping", "relax_ke", "relax_stable"});
   s.strain_rate = r.positive(p, "preparation", "strain_rate", s.strain_rate);
   s.relax_fast = r.flag(p, "preparation", "relax_fast", false);
+  s.damping = r.positive(p, "preparation", "damping", s.damping, false, true);
+  s.relax_ke = r.positive(p, "preparation", "relax_ke", s.relax_ke, false, true);
+  s.relax_stable = r.positive(p, "preparation", "relax_stable", s.relax_stable, false, true);
 
   const auto& c = r.sub(root, "collision", false);
   r.check_keys(c, "collision", {"dt", "end_coefficient", "early_end", "snapshot_every"});
@@ -202,6 +208,110 @@ StudySpec read_study_file(const std::string& path) {
   return s;
 }
 
+// The baseline's material as a [material] table in SI keys, for variants to override.
+toml::table material_table(const Material& m) {
+  return toml::table{{"name", m.name},         {"r1_m", m.r1_m},       {"rho_kg_m3", m.rho_kg_m3},
+                     {"gamma_J_m2", m.gamma_J_m2}, {"poisson", m.poisson}, {"young_Pa", m.young_Pa},
+                     {"xi_crit_m", m.xi_crit_m}, {"twist_stiffness", std::string(to_string(m.twist))}};
+}
+
+std::string value_text(const toml::node& n) {
+  std::ostringstream o;
+  n.visit([&](const auto& x) { o << x; });
+  return o.str();
+}
+
+// The tables a variant may change, and the most it can then share with the baseline.
+VariantShares shares_of(const std::string& table, const std::string& key) {
+  if (table == "collision") return VariantShares::Spheres;
+  if (table == "preparation")
+    return (key == "strain_rate" || key == "damping") ? VariantShares::Bcca : VariantShares::Cells;
+  return VariantShares::Nothing;  // [material], [study].bcca_monomers / material_preset
+}
+
+StudyVariant parse_variant(const toml::table& root, const StudySpec& base, const std::string& name, const toml::node& node,
+                           const std::string& path) {
+  const std::string at = path + ": [variants." + name + "]";
+  if (name.empty() || name == "baseline" || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos)
+    throw InputError(at, "a variant's name is letters, digits, '_' and '-' (and not 'baseline')");
+  const toml::table* vt = node.as_table();
+  if (!vt || vt->empty()) throw InputError(at, "must be a table of the keys it changes, e.g. collision.dt = 0.05");
+  toml::table merged = root;
+  merged.erase("variants");
+  StudyVariant v;
+  v.name = name;
+  v.shares = VariantShares::Spheres;
+  const std::set<std::string> tables{"study", "material", "preparation", "collision"};
+  for (const auto& [tk, tn] : *vt) {
+    const std::string table(tk.str());
+    if (!tables.count(table))
+      throw InputError(at, "cannot change [" + table + "]: a variant changes model choices in [study] (bcca_monomers, "
+                           "material_preset), [material], [preparation] or [collision]" + suggestion(table, tables));
+    const toml::table* keys = tn.as_table();
+    if (!keys || keys->empty()) throw InputError(at + "." + table, "must hold keys, e.g. " + table + ".KEY = VALUE");
+    if (table == "material" && !merged.get("material")) {
+      // The baseline's material (a preset, or the default) written out, so that keys override it.
+      merged.insert_or_assign("material", material_table(base.material));
+      if (auto* st = merged["study"].as_table()) st->erase("material_preset");
+    }
+    if (table == "study" && keys->get("material_preset")) merged.erase("material");
+    toml::table& dest = *merged.emplace(table, toml::table{}).first->second.as_table();
+    for (const auto& [kk, kn] : *keys) {
+      const std::string key(kk.str());
+      if (table == "study" && key != "bcca_monomers" && key != "material_preset")
+        throw InputError(at + ".study." + key, "cannot be varied: a variant shares the baseline's identity, samples and seeds");
+      if (kn.is_table() || kn.is_array()) throw InputError(at + "." + table + "." + key, "must be a single value");
+      if (table == "material") {
+        // A key in another unit replaces the baseline's (gamma_mJ_m2 replaces gamma_J_m2).
+        const std::string stem = key.substr(0, key.find('_'));
+        std::vector<std::string> drop;
+        for (const auto& [bk, bn] : dest) {
+          (void)bn;
+          if (std::string(bk.str()).substr(0, std::string(bk.str()).find('_')) == stem) drop.emplace_back(bk.str());
+        }
+        for (const auto& d : drop) dest.erase(d);
+      }
+      dest.insert_or_assign(key, kn);
+      v.changed[table + "." + key] = value_text(kn);
+      v.shares = std::min(v.shares, shares_of(table, key));
+    }
+  }
+  v.spec = parse_study(merged, path + " (variant " + name + ")");
+  return v;
+}
+
+}  // namespace
+
+const char* to_string(VariantShares s) {
+  switch (s) {
+    case VariantShares::Nothing: return "nothing";
+    case VariantShares::Bcca: return "bcca";
+    case VariantShares::Cells: return "cells";
+    case VariantShares::Spheres: return "spheres";
+  }
+  return "?";
+}
+
+std::string variant_dir(const std::string& dir, const std::string& name) {
+  return (std::filesystem::path(dir) / "variants" / name).string();
+}
+
+StudySpec read_study_file(const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw InputError(path + ":" + std::to_string(e.source().begin.line), "not valid TOML: " + std::string(e.description()));
+  }
+  StudySpec s = parse_study(root, path);
+  if (const toml::node* vs = root.get("variants")) {
+    const toml::table* t = vs->as_table();
+    if (!t) throw InputError(path + ": variants", "must be a table of named variants, e.g. [variants.small_dt]");
+    for (const auto& [k, n] : *t) s.variants.push_back(parse_variant(root, s, std::string(k.str()), n, path));
+  }
+  return s;
+}
+
 nlohmann::json study_json(const StudySpec& s) {
   nlohmann::json radii = nlohmann::json::object();
   for (const auto& [phi, rs] : s.radii_r1) {
@@ -209,7 +319,7 @@ nlohmann::json study_json(const StudySpec& s) {
     std::snprintf(buf, sizeof buf, "%g", phi);
     radii[buf] = rs;
   }
-  return {{"name", s.name},
+  nlohmann::json j = {{"name", s.name},
           {"material", {{"name", s.material.name}, {"r1_m", s.material.r1_m}, {"rho_kg_m3", s.material.rho_kg_m3},
                         {"gamma_J_m2", s.material.gamma_J_m2}, {"poisson", s.material.poisson},
                         {"young_Pa", s.material.young_Pa}, {"xi_crit_m", s.material.xi_crit_m},
@@ -233,6 +343,17 @@ nlohmann::json study_json(const StudySpec& s) {
           {"bootstrap", s.bootstrap},
           {"coordination_radius_r1", s.coordination_radius_r1},
           {"disk_file", s.disk_file}};
+  // Recorded only when set, so that directories of studies written before these keys still match.
+  if (s.damping > 0) j["damping"] = s.damping;
+  if (s.relax_ke > 0) j["relax_ke"] = s.relax_ke;
+  if (s.relax_stable > 0) j["relax_stable"] = s.relax_stable;
+  if (!s.variants.empty()) {
+    nlohmann::json vs = nlohmann::json::object();
+    for (const auto& v : s.variants)
+      vs[v.name] = {{"changed", v.changed}, {"shares", to_string(v.shares)}, {"spec", study_json(v.spec)}};
+    j["variants"] = vs;
+  }
+  return j;
 }
 
 }  // namespace dustagg

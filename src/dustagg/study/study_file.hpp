@@ -11,6 +11,8 @@
 
 namespace dustagg {
 
+struct StudyVariant;
+
 struct StudySpec {
   std::string name;
   Material material;
@@ -27,6 +29,10 @@ struct StudySpec {
   // preparation
   double strain_rate = 1e-5;  // 1/t_c
   bool relax_fast = false;     // shortened sphere relaxation (demo and tests only)
+  // Open choices of the preparation (PHYSICS.md A3, A19); < 0: the command's own default.
+  double damping = -1;         // k_n of compression and sphere relaxation (0.01)
+  double relax_ke = -1;        // sphere relaxation stop: kinetic energy per monomer, F_c delta_c (1e-3)
+  double relax_stable = -1;    // sphere relaxation stop: t_c of constant contact count (1e4)
   // collisions
   double dt = 0.1;
   double end_coefficient = 6.4e3;
@@ -38,12 +44,30 @@ struct StudySpec {
   int bootstrap = 200;
   double coordination_radius_r1 = 0;  // sphere radius whose coordination is histogrammed (0: largest)
   std::string disk_file;              // disk parameters for the disk application ("" = placeholder)
+  // [variants]: named copies of this study, each changing some model choices (docs/sensitivity.md).
+  std::vector<StudyVariant> variants;
+};
+
+// What a variant shares with the baseline: everything upstream of the first stage its keys
+// change. A collision key shares the spheres (paired outcomes), a sphere-relaxation key the
+// compressed cells, a compression key the BCCAs; a material or BCCA-size key shares nothing
+// (the material is part of every aggregate file from the BCCA on).
+enum class VariantShares { Nothing, Bcca, Cells, Spheres };
+const char* to_string(VariantShares s);
+
+struct StudyVariant {
+  std::string name;
+  StudySpec spec;                               // the baseline with the overrides (no variants)
+  std::map<std::string, std::string> changed;   // "table.key" -> the value as written
+  VariantShares shares = VariantShares::Nothing;
 };
 
 // Parses and validates; every problem is an InputError naming the file, the table and the key.
 StudySpec read_study_file(const std::string& path);
 // The resolved spec as JSON: what a study directory records and compares against.
 nlohmann::json study_json(const StudySpec& s);
+// Where a variant's own outputs live: DIR/variants/NAME.
+std::string variant_dir(const std::string& dir, const std::string& name);
 
 // The study's velocity grid 2 x 10^(0.1 i) m/s, i = 0..count-1 (PHYSICS.md 7).
 std::vector<double> paper_velocity_grid(int count = 11, double base = 2.0, double step = 0.1);

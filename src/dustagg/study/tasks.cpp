@@ -50,14 +50,64 @@ uint64_t mix(uint64_t a, uint64_t b) {
 
 namespace {
 
-// The study's tasks in dependency order; spheres and collisions are added as the grid (or the
+// Where one study's (the baseline's or a variant's) outputs live: a variant's shared stages are
+// the baseline's files, its own stages are under DIR/variants/NAME.
+struct Layout {
+  fs::path bcca_dir, cell_dir, sphere_dir, run_dir;
+  std::string material;   // the material file its BCCAs are built with
+  std::string id_prefix;  // "" for the baseline, "NAME." for a variant's own tasks
+  std::string variant;    // "" for the baseline
+  VariantShares shares = VariantShares::Nothing;
+};
+
+Layout baseline_layout(const std::string& dir) {
+  const fs::path prep = fs::path(dir) / "prep";
+  return {prep, prep, prep, fs::path(dir) / "runs", material_path(dir), "", "", VariantShares::Nothing};
+}
+
+Layout variant_layout(const std::string& dir, const StudyVariant& v) {
+  Layout l = baseline_layout(dir);
+  const fs::path vd = variant_dir(dir, v.name), prep = vd / "prep";
+  l.variant = v.name;
+  l.id_prefix = v.name + ".";
+  l.shares = v.shares;
+  if (v.shares < VariantShares::Bcca) { l.bcca_dir = prep; l.material = material_path(vd.string()); }
+  if (v.shares < VariantShares::Cells) l.cell_dir = prep;
+  if (v.shares < VariantShares::Spheres) l.sphere_dir = prep;
+  l.run_dir = vd / "runs";
+  return l;
+}
+
+// Tasks of several studies in one list: a task is identified by its output, so a variant's shared
+// preparation is the baseline's task itself (added once, its dependants pointing at it).
+class TaskList {
+ public:
+  std::size_t add(StudyTask t) {
+    if (const auto it = by_output_.find(t.done_file); it != by_output_.end()) {
+      if (t_[it->second].args != t.args)
+        throw std::logic_error("study planner: two tasks write " + t.done_file + " with different commands");
+      return it->second;
+    }
+    by_output_[t.done_file] = t_.size();
+    t_.push_back(std::move(t));
+    return t_.size() - 1;
+  }
+  const StudyTask& operator[](std::size_t i) const { return t_[i]; }
+  std::vector<StudyTask> take() { return std::move(t_); }
+
+ private:
+  std::vector<StudyTask> t_;
+  std::map<std::string, std::size_t> by_output_;
+};
+
+// One study's tasks in dependency order; spheres and collisions are added as the grid (or the
 // search) asks for them, each once.
 class Planner {
  public:
-  Planner(const StudySpec& s, const std::string& dir) : s_(s), d_(dir) {}
+  Planner(const StudySpec& s, const Layout& l, TaskList& t) : s_(s), l_(l), t_(t) {}
 
   void add_preparation() {
-    const std::string mat = material_path(d_.string());
+    const std::string& mat = l_.material;
     std::string phis;
     for (double phi : s_.filling_factors) {
       if (!phis.empty()) phis += ',';
@@ -67,28 +117,29 @@ class Planner {
     compress_of_.assign(s_.samples + 1, 0);
     for (int k = 1; k <= s_.samples; ++k) {
       StudyTask b;
-      b.id = fmt::format("bcca_s{}", k);
+      b.id = fmt::format("{}bcca_s{}", own(VariantShares::Bcca), k);
       b.stage = Stage::Bcca;
       b.sample = k;
-      b.done_file = (d_ / "prep" / fmt::format("bcca_s{}.agg", k)).string();
+      b.variant = owner(VariantShares::Bcca);
+      b.done_file = (l_.bcca_dir / fmt::format("bcca_s{}.agg", k)).string();
       b.args = {"bcca", "--file", mat, "--monomers", std::to_string(s_.bcca_monomers), "--seed",
                 std::to_string(mix(s_.seed, 1000 + k)), "-o", b.done_file};
-      bcca_of_[k] = t_.size();
-      t_.push_back(b);
+      bcca_of_[k] = t_.add(b);
     }
     for (int k = 1; k <= s_.samples; ++k) {
       StudyTask c;
-      c.id = fmt::format("compress_s{}", k);
+      c.id = fmt::format("{}compress_s{}", own(VariantShares::Cells), k);
       c.stage = Stage::Compress;
       c.sample = k;
-      const std::string prefix = (d_ / "prep" / fmt::format("cell_s{}", k)).string();
+      c.variant = owner(VariantShares::Cells);
+      const std::string prefix = (l_.cell_dir / fmt::format("cell_s{}", k)).string();
       // The last (largest) target is written last, so its existence means the pass finished.
       c.done_file = fmt::format("{}_phi{}.agg", prefix, phi_tag(s_.filling_factors.back()));
       c.args = {"compress", t_[bcca_of_[k]].done_file, "--phi", phis, "--strain-rate", fmt::format("{}", s_.strain_rate),
                 "-o", prefix};
+      if (s_.damping > 0) { c.args.push_back("--damping"); c.args.push_back(fmt::format("{}", s_.damping)); }
       c.deps = {bcca_of_[k]};
-      compress_of_[k] = t_.size();
-      t_.push_back(c);
+      compress_of_[k] = t_.add(c);
     }
   }
 
@@ -96,28 +147,34 @@ class Planner {
     const auto key = std::make_tuple(phi, R, k);
     if (const auto it = sphere_of_.find(key); it != sphere_of_.end()) return it->second;
     StudyTask sp;
-    sp.id = fmt::format("sphere_phi{}_R{}_s{}", phi_tag(phi), R, k);
+    const std::string name = fmt::format("sphere_phi{}_R{}_s{}", phi_tag(phi), R, k);
+    sp.id = own(VariantShares::Spheres) + name;
     sp.stage = Stage::Sphere;
+    sp.variant = owner(VariantShares::Spheres);
     sp.phi = phi; sp.radius_r1 = R; sp.sample = k;
-    sp.done_file = (d_ / "prep" / (sp.id + ".agg")).string();
-    const std::string cell = (d_ / "prep" / fmt::format("cell_s{}_phi{}.agg", k, phi_tag(phi))).string();
+    sp.done_file = (l_.sphere_dir / (name + ".agg")).string();
+    const std::string cell = (l_.cell_dir / fmt::format("cell_s{}_phi{}.agg", k, phi_tag(phi))).string();
     sp.args = {"sphere", cell, "--radius", fmt::format("{}", R), "--seed",
                std::to_string(mix(s_.seed, static_cast<uint64_t>(phi * 1e4) * 100000 + tenths(R) * 10 + k)), "-o",
                sp.done_file};
     if (s_.relax_fast) sp.args.push_back("--relax-fast");
+    if (s_.relax_ke > 0) { sp.args.push_back("--relax-ke"); sp.args.push_back(fmt::format("{}", s_.relax_ke)); }
+    if (s_.relax_stable > 0) { sp.args.push_back("--relax-stable"); sp.args.push_back(fmt::format("{}", s_.relax_stable)); }
+    if (s_.damping > 0) { sp.args.push_back("--relax-damping"); sp.args.push_back(fmt::format("{}", s_.damping)); }
     sp.deps = {compress_of_[k]};
-    sphere_of_[key] = t_.size();
-    t_.push_back(sp);
-    return t_.size() - 1;
+    sphere_of_[key] = t_.add(sp);
+    return sphere_of_[key];
   }
 
   void collision(std::size_t si, double v) {
     const StudyTask sp = t_[si];
     StudyTask c;
-    c.id = fmt::format("collide_phi{}_R{}_s{}_v{:.3f}", phi_tag(sp.phi), sp.radius_r1, sp.sample, v);
+    const std::string name = fmt::format("phi{}_R{}_s{}_v{:.3f}", phi_tag(sp.phi), sp.radius_r1, sp.sample, v);
+    c.id = l_.id_prefix + "collide_" + name;
     c.stage = Stage::Collide;
+    c.variant = l_.variant;
     c.phi = sp.phi; c.radius_r1 = sp.radius_r1; c.sample = sp.sample; c.v_m_s = v;
-    const std::string run = (d_ / "runs" / c.id.substr(8)).string();
+    const std::string run = (l_.run_dir / name).string();
     c.done_file = (fs::path(run) / "summary.json").string();
     // The orientation seed is per (phi, R, sample) and shared by all velocities (PHYSICS.md 7).
     c.args = {"collide", sp.done_file, "--velocity", fmt::format("{}", v), "--seed",
@@ -127,7 +184,7 @@ class Planner {
               "--early-end", s_.early_end, "-q", "-o", run};
     if (s_.snapshot_every > 0) { c.args.push_back("--snapshot-every"); c.args.push_back(std::to_string(s_.snapshot_every)); }
     c.deps = {si};
-    t_.push_back(c);
+    last_collision_ = t_.add(c);
   }
 
   // All samples of (phi, R, v), once; returns their mean f_gro when every one has finished.
@@ -136,7 +193,7 @@ class Planner {
     bool complete = true;
     for (int k = 1; k <= s_.samples; ++k) {
       collision(sphere(phi, R, k), v);
-      const StudyTask& c = t_.back();
+      const StudyTask& c = t_[last_collision_];
       if (!task_done(c)) { complete = false; continue; }
       std::ifstream in(c.done_file);
       const auto j = nlohmann::json::parse(in, nullptr, false);
@@ -147,13 +204,44 @@ class Planner {
     return sum / s_.samples;
   }
 
-  std::vector<StudyTask> take() { return std::move(t_); }
+  // Plans the whole study: its grid, or its search from the results so far.
+  void plan() {
+    add_preparation();
+    if (s_.grid_mode != "search") {
+      // Spheres first (all velocities share them), then every collision.
+      std::vector<std::size_t> spheres;
+      for (double phi : s_.filling_factors)
+        for (double R : s_.radii_r1.at(phi))
+          for (int k = 1; k <= s_.samples; ++k) spheres.push_back(sphere(phi, R, k));
+      for (std::size_t si : spheres)
+        for (double v : s_.velocities_m_s) collision(si, v);
+      return;
+    }
+    // Search: each column's finished cells, then the one it asks for next (if any). A study is
+    // run in rounds (cmd_study): each round's plan holds what the results so far ask for.
+    study::SearchOptions so;
+    so.f_threshold = s_.threshold;
+    so.tolerance = s_.search_tolerance;
+    for (double phi : s_.filling_factors)
+      for (double v : s_.velocities_m_s) {
+        std::map<double, double> known;
+        while (const auto R = study::next_search_radius(s_.radii_r1.at(phi), known, so)) {
+          const auto f = cell(phi, *R, v);
+          if (!f) break;
+          known[*R] = *f;
+        }
+      }
+  }
 
  private:
   static uint64_t tenths(double R) { return static_cast<uint64_t>(std::llround(R * 10)); }
+  // The id prefix and owner of a task of the stage that a variant shares from `stage` on.
+  std::string own(VariantShares stage) const { return l_.shares < stage ? l_.id_prefix : ""; }
+  std::string owner(VariantShares stage) const { return l_.shares < stage ? l_.variant : ""; }
   const StudySpec& s_;
-  fs::path d_;
-  std::vector<StudyTask> t_;
+  const Layout& l_;
+  TaskList& t_;
+  std::size_t last_collision_ = 0;
   std::vector<std::size_t> bcca_of_, compress_of_;
   std::map<std::tuple<double, double, int>, std::size_t> sphere_of_;
 };
@@ -161,33 +249,30 @@ class Planner {
 }  // namespace
 
 std::vector<StudyTask> plan_study(const StudySpec& s, const std::string& dir) {
-  Planner p(s, dir);
-  p.add_preparation();
-  if (s.grid_mode != "search") {
-    // Spheres first (all velocities share them), then every collision.
-    std::vector<std::size_t> spheres;
-    for (double phi : s.filling_factors)
-      for (double R : s.radii_r1.at(phi))
-        for (int k = 1; k <= s.samples; ++k) spheres.push_back(p.sphere(phi, R, k));
-    for (std::size_t si : spheres)
-      for (double v : s.velocities_m_s) p.collision(si, v);
-    return p.take();
+  TaskList list;
+  const Layout base = baseline_layout(dir);
+  Planner(s, base, list).plan();
+  for (const StudyVariant& v : s.variants) {
+    const Layout l = variant_layout(dir, v);
+    Planner(v.spec, l, list).plan();
   }
-  // Search: each column's finished cells, then the one it asks for next (if any). A study is
-  // run in rounds (cmd_study): each round's plan holds what the results so far ask for.
-  study::SearchOptions so;
-  so.f_threshold = s.threshold;
-  so.tolerance = s.search_tolerance;
-  for (double phi : s.filling_factors)
-    for (double v : s.velocities_m_s) {
-      std::map<double, double> known;
-      while (const auto R = study::next_search_radius(s.radii_r1.at(phi), known, so)) {
-        const auto f = p.cell(phi, *R, v);
-        if (!f) break;
-        known[*R] = *f;
-      }
+  return list.take();
+}
+
+std::vector<StudyTask> plan_one_study(const StudySpec& s, const std::string& dir, const std::string& variant) {
+  TaskList list;
+  if (variant.empty()) {
+    const Layout base = baseline_layout(dir);
+    Planner(s, base, list).plan();
+    return list.take();
+  }
+  for (const StudyVariant& v : s.variants)
+    if (v.name == variant) {
+      const Layout l = variant_layout(dir, v);
+      Planner(v.spec, l, list).plan();
+      return list.take();
     }
-  return p.take();
+  throw std::invalid_argument("study " + s.name + " has no variant '" + variant + "'");
 }
 
 bool task_done(const StudyTask& t) { return fs::exists(t.done_file); }

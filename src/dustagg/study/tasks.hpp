@@ -25,9 +25,14 @@ struct StudyTask {
   // Grid coordinates (collisions and spheres), for collect and the report.
   double phi = 0, radius_r1 = 0, v_m_s = 0;
   int sample = 0;
+  std::string variant;  // the study ([variants] name) whose task this is; "" for the baseline's
 };
 
+// Every task of the baseline and of its variants (a variant's shared preparation once, as the
+// baseline's task).
 std::vector<StudyTask> plan_study(const StudySpec& spec, const std::string& dir);
+// The tasks of one study: the baseline ("") or the named variant (its shared tasks included).
+std::vector<StudyTask> plan_one_study(const StudySpec& spec, const std::string& dir, const std::string& variant);
 bool task_done(const StudyTask& t);
 std::vector<std::size_t> tasks_of_stage(const std::vector<StudyTask>& tasks, Stage s);
 

@@ -1,0 +1,177 @@
+// The logistic threshold estimator (issue 20) on synthetic outcomes drawn from a known law
+// P(bounce) = 1 / (1 + exp(-(ln m - mu) / w)) with fixed seeds: it recovers mu and w inside its
+// profile intervals, the 68% interval covers the truth at about its nominal rate over replicas,
+// separable and one-sided data are reported as such, and the sensitivity analysis recovers a
+// known shift between a baseline and a paired variant.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "dustagg/build/random.hpp"
+#include "dustagg/study/logistic.hpp"
+#include "dustagg/study/sensitivity.hpp"
+
+using namespace dustagg;
+using namespace dustagg::study;
+
+namespace {
+
+bool draw_bounce(Rng& rng, double x, double mu, double w) { return rng.uniform() < 1.0 / (1.0 + std::exp(-(x - mu) / w)); }
+
+// `levels` masses spaced evenly in ln m over mu +- half_span, `per_level` runs each.
+std::vector<Outcome> synthetic(Rng& rng, double mu, double w, int levels, int per_level, double half_span) {
+  std::vector<Outcome> d;
+  for (int i = 0; i < levels; ++i) {
+    const double x = mu - half_span + 2 * half_span * i / (levels - 1);
+    for (int k = 0; k < per_level; ++k) d.push_back({x, draw_bounce(rng, x, mu, w)});
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST(Logistic, RecoversTheLawInsideItsIntervals) {
+  Rng rng(20);
+  const double mu = std::log(1e-11), w = 0.3;
+  const auto d = synthetic(rng, mu, w, 8, 12, 1.0);
+  const LogisticFit f = fit_logistic(d);
+  ASSERT_TRUE(f.ok);
+  EXPECT_FALSE(f.separable);
+  EXPECT_LT(f.mu_lo, mu);
+  EXPECT_GT(f.mu_hi, mu);
+  EXPECT_LT(f.w_lo, w);
+  EXPECT_GT(f.w_hi, w);
+  EXPECT_LT(f.mu_lo, f.mu);
+  EXPECT_GT(f.mu_hi, f.mu);
+  // 96 runs pin ln m_crit to about a tenth (the Fisher error is ~ w / sqrt(n p(1-p)) ~ 0.07).
+  EXPECT_LT(f.mu_hi - f.mu_lo, 0.4);
+  // The MLE is a maximum: the log-likelihood is lower a little away from it in either parameter.
+  EXPECT_GT(f.loglik, logistic_loglik(d, f.mu + 0.02, f.w));
+  EXPECT_GT(f.loglik, logistic_loglik(d, f.mu - 0.02, f.w));
+  EXPECT_GT(f.loglik, logistic_loglik(d, f.mu, f.w * 1.05));
+  EXPECT_GT(f.loglik, logistic_loglik(d, f.mu, f.w / 1.05));
+  // At the interval's ends the profile has dropped by 0.5, so the likelihood there at the fit's w is lower.
+  EXPECT_LT(logistic_loglik(d, f.mu_lo, f.w), f.loglik - 0.5 + 1e-9);
+}
+
+// Over 200 replicas of a small study (6 radii x 6 samples, about a campaign's size), the 68.3%
+// profile interval of mu covers the truth at its nominal rate: binomial sd sqrt(.68 .32 / 200) = 0.033,
+// so 0.58-0.78 is three sd. Replicas that happen to be separable are counted with their gap
+// interval (also what a user would get).
+TEST(Logistic, ProfileIntervalCoversAtItsNominalRate) {
+  Rng rng(2020);
+  const double mu = 0.0, w = 0.25;
+  int covered_mu = 0, covered_w = 0, fitted = 0;
+  for (int rep = 0; rep < 200; ++rep) {
+    const auto d = synthetic(rng, mu, w, 6, 6, 0.8);
+    const LogisticFit f = fit_logistic(d);
+    if (!f.ok) continue;
+    ++fitted;
+    if (f.mu_lo < mu && mu < f.mu_hi) ++covered_mu;
+    if (f.w_lo < w && (w < f.w_hi || !std::isfinite(f.w_hi))) ++covered_w;
+  }
+  ASSERT_GE(fitted, 195);
+  const double c_mu = static_cast<double>(covered_mu) / fitted, c_w = static_cast<double>(covered_w) / fitted;
+  RecordProperty("coverage_mu", std::to_string(c_mu));
+  RecordProperty("coverage_w", std::to_string(c_w));
+  EXPECT_GT(c_mu, 0.58) << "mu coverage " << c_mu;
+  EXPECT_LT(c_mu, 0.78) << "mu coverage " << c_mu;
+  // The width's interval is looser in small samples (its MLE is biased low); we ask that it covers
+  // at least half the time and is not absurdly wide.
+  EXPECT_GT(c_w, 0.5) << "w coverage " << c_w;
+  EXPECT_LT(c_w, 0.9) << "w coverage " << c_w;
+}
+
+TEST(Logistic, SeparableDataGiveTheGapNotAZeroWidthPoint) {
+  const std::vector<Outcome> d{{1, false}, {1, false}, {2, false}, {3, true}, {4, true}, {4, true}};
+  const LogisticFit f = fit_logistic(d);
+  ASSERT_TRUE(f.ok);
+  EXPECT_TRUE(f.separable);
+  EXPECT_DOUBLE_EQ(f.mu, 2.5);
+  EXPECT_DOUBLE_EQ(f.x_stick_max, 2);
+  EXPECT_DOUBLE_EQ(f.x_bounce_min, 3);
+  // The profile at w >= w_min falls by 0.5 just inside the gap's ends (a run on the wrong side
+  // costs ln 2 > 0.5).
+  EXPECT_NEAR(f.mu_lo, 2, 0.01);
+  EXPECT_NEAR(f.mu_hi, 3, 0.01);
+  EXPECT_EQ(f.w_lo, 0.0);
+  EXPECT_GT(f.w_hi, 0.0);
+}
+
+TEST(Logistic, OneSidedAndReversedDataHaveNoFit) {
+  const LogisticFit s = fit_logistic({{1, false}, {2, false}});
+  EXPECT_FALSE(s.ok);
+  EXPECT_TRUE(s.all_stick);
+  EXPECT_DOUBLE_EQ(s.x_max, 2);
+  const LogisticFit b = fit_logistic({{1, true}, {2, true}});
+  EXPECT_FALSE(b.ok);
+  EXPECT_TRUE(b.all_bounce);
+  // Bouncing at small mass and sticking at large: no threshold of this law.
+  const LogisticFit r = fit_logistic({{1, true}, {1, true}, {1, false}, {2, false}, {2, false}, {2, true}, {3, false}});
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.no_trend);
+  // The point estimator agrees with the full fit on an ordinary set.
+  Rng rng(5);
+  const auto d = synthetic(rng, 1.0, 0.5, 5, 10, 1.5);
+  const LogisticFit full = fit_logistic(d), pt = fit_logistic_point(d);
+  ASSERT_TRUE(full.ok && pt.ok);
+  EXPECT_DOUBLE_EQ(full.mu, pt.mu);
+  EXPECT_DOUBLE_EQ(full.w, pt.w);
+}
+
+// The sensitivity analysis on synthetic runs: a baseline with m_crit(v) = m_v1 v^-4/3 and a paired
+// variant whose threshold is twice as large (the same samples and outcome draws, masses halved).
+TEST(Sensitivity, RecoversAKnownShiftAndTheJointLaw) {
+  Rng rng(7);
+  const double m_v1 = 2e-10, w = 0.2;
+  StudyRuns base, var;
+  base.name = "baseline";
+  var.name = "twice";
+  var.shares = VariantShares::Spheres;
+  var.changed = {{"collision.dt", "0.05"}};
+  base.samples = var.samples = 8;
+  const std::vector<double> radii{10, 12, 14, 16, 18, 20};
+  for (double v : {6.0, 8.0}) {
+    const double mu = std::log(m_v1) - 4.0 / 3.0 * std::log(v);
+    for (std::size_t i = 0; i < radii.size(); ++i)
+      for (int k = 1; k <= 8; ++k) {
+        CollisionRecord r;
+        r.phi = 0.5; r.v_m_s = v; r.radius_r1 = radii[i]; r.sample = k;
+        r.mass_g = std::exp(mu - 0.6 + 1.2 * i / (radii.size() - 1));
+        const double u = rng.uniform();
+        r.f_gro = u < 1.0 / (1.0 + std::exp(-(std::log(r.mass_g) - mu) / w)) ? 0.0 : 1.0;
+        base.runs.push_back(r);
+        // The variant: the same draw u against a threshold twice as large.
+        r.f_gro = u < 1.0 / (1.0 + std::exp(-(std::log(r.mass_g) - mu - std::log(2.0)) / w)) ? 0.0 : 1.0;
+        var.runs.push_back(r);
+      }
+  }
+  SensitivityOptions opt;
+  opt.fit_v_max_m_s = 13;
+  opt.bootstrap = 100;
+  const auto s = analyse_sensitivity({base, var}, opt);
+  ASSERT_EQ(s["studies"].size(), 2u);
+  const auto& b = s["studies"][0];
+  const auto& t = s["studies"][1];
+  EXPECT_TRUE(t["paired"].get<bool>());
+  bool saw_m_v1 = false;
+  for (const auto& row : b["rows"]) {
+    if (row["quantity"] != "m_v1") continue;
+    saw_m_v1 = true;
+    const auto& lg = row["logistic"];
+    EXPECT_LT(lg["profile_lo_g"].get<double>(), m_v1);
+    EXPECT_GT(lg["profile_hi_g"].get<double>(), m_v1);
+  }
+  EXPECT_TRUE(saw_m_v1);
+  for (const auto& row : t["rows"]) {
+    const auto& sh = row["shift"]["logistic"];
+    ASSERT_TRUE(sh["ratio"].is_number()) << row.dump();
+    // Paired draws: the shift is known much better than either threshold alone.
+    EXPECT_LT(sh["bootstrap"]["lo"].get<double>(), 2.0) << row.dump();
+    EXPECT_GT(sh["bootstrap"]["hi"].get<double>(), 2.0) << row.dump();
+    EXPECT_NEAR(sh["ratio"].get<double>(), 2.0, 0.5) << row.dump();
+  }
+  const std::string csv = sensitivity_csv(s);
+  EXPECT_NE(csv.find("twice,collision.dt = 0.05,spheres,0.5,m_v1,,logistic,"), std::string::npos) << csv;
+}
