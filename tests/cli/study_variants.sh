@@ -42,6 +42,17 @@ for st in sens["studies"]:
 rows = list(csv.DictReader(open(os.path.join(d, "sensitivity.csv"))))
 assert {r["study"] for r in rows} == set(names) and all(r["estimator"] in ("logistic", "interpolation") for r in rows)
 PY
+# The report's forest plot and table from the comparison (python/report_sensitivity.py).
+/usr/bin/python3 - "$src/python" "$w/s" <<'PY' || exit 1
+import os, sys
+sys.path.insert(0, sys.argv[1])
+import report_sensitivity as rs
+s = rs.load(sys.argv[2])
+name = rs.fig_forest(s, sys.argv[2])
+assert os.path.getsize(os.path.join(sys.argv[2], name)) > 10000, "forest plot too small"
+t = rs.html_table(s)
+assert t.count("<tr>") == 1 + 3 * 3, t  # header + 3 studies x (m_crit at 2 velocities, m_v1)
+PY
 "$bin" study run "$w/v.toml" -o "$w/s" -q >"$w/again.log" 2>&1
 grep -q " 0 run now" "$w/again.log" || { echo "rerun ran tasks again: $(grep 'run now' "$w/again.log")"; exit 1; }
 

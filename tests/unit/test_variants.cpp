@@ -77,8 +77,8 @@ std::string error_of(const std::string& extra) {
 
 }  // namespace
 
-TEST(Variants, EachChangesExactlyItsKeys) {
-  const StudySpec s = read_study_file(write_study("exact", R"(
+// One variant of each kind of key.
+constexpr const char* kVariants = R"(
 [variants.dt_half]
 collision.dt = 0.05
 [variants.c_end]
@@ -93,7 +93,10 @@ material.twist_stiffness = "material_shear"
 material.gamma_mJ_m2 = 150
 [variants.small_bcca]
 study.bcca_monomers = 128
-)"));
+)";
+
+TEST(Variants, EachChangesExactlyItsKeys) {
+  const StudySpec s = read_study_file(write_study("exact", kVariants));
   ASSERT_EQ(s.variants.size(), 7u);
   StudySpec baseline = s;
   baseline.variants.clear();
@@ -125,16 +128,7 @@ study.bcca_monomers = 128
 }
 
 TEST(Variants, ShareTheBaselineTasksUpstreamOfTheirKeys) {
-  const StudySpec s = read_study_file(write_study("share", R"(
-[variants.c_end]
-collision.end_coefficient = 1.66e3
-[variants.relax_a19]
-preparation.relax_ke = 1e-6
-[variants.slow]
-preparation.strain_rate = 3.33e-4
-[variants.gamma_up]
-material.gamma_J_m2 = 0.15
-)"));
+  const StudySpec s = read_study_file(write_study("share", kVariants));
   const std::string dir = (fs::temp_directory_path() / "dustagg_variants_plan_never_created").string();
   const auto all = plan_study(s, dir);
   std::map<std::string, std::map<Stage, int>> own;  // variant -> stage -> tasks it owns
@@ -150,6 +144,9 @@ material.gamma_J_m2 = 0.15
   EXPECT_EQ(own[""][Stage::Collide], 8);
   const std::map<std::string, std::map<Stage, int>> want{
       {"c_end", {{Stage::Collide, 8}}},
+      {"dt_half", {{Stage::Collide, 8}}},
+      {"twist", {{Stage::Bcca, 2}, {Stage::Compress, 2}, {Stage::Sphere, 4}, {Stage::Collide, 8}}},
+      {"small_bcca", {{Stage::Bcca, 2}, {Stage::Compress, 2}, {Stage::Sphere, 4}, {Stage::Collide, 8}}},
       {"relax_a19", {{Stage::Sphere, 4}, {Stage::Collide, 8}}},
       {"slow", {{Stage::Compress, 2}, {Stage::Sphere, 4}, {Stage::Collide, 8}}},
       {"gamma_up", {{Stage::Bcca, 2}, {Stage::Compress, 2}, {Stage::Sphere, 4}, {Stage::Collide, 8}}}};
@@ -169,7 +166,9 @@ material.gamma_J_m2 = 0.15
       if (t.args[i] == b.args[i]) continue;
       const std::string& opt = t.args[i - 1];
       EXPECT_TRUE(opt == "--end-coefficient" || opt == "-o") << "differs in " << opt << ": " << t.args[i];
-      if (opt == "--end-coefficient") EXPECT_EQ(t.args[i], "1660");
+      if (opt == "--end-coefficient") {
+        EXPECT_EQ(t.args[i], "1660");
+      }
     }
     EXPECT_EQ(base[t.deps.at(0)].done_file, b.args[1]);  // the sphere: the baseline's task's output
     ++compared;

@@ -1,6 +1,7 @@
 // `dustagg study run|task|slurm|collect`: a whole study from one TOML file.
 #include <fmt/core.h>
 #include <mpi.h>
+#include <signal.h>
 
 #include <algorithm>
 #include <atomic>
@@ -131,8 +132,14 @@ void add_study_command(CLI::App& app) {
     opt.program = self_executable();
     opt.log_dir = (fs::path(ra->dir) / "logs").string();
     opt.progress = !ra->quiet && rank == 0;
-    std::signal(SIGINT, on_study_signal);
-    std::signal(SIGTERM, on_study_signal);
+    // Without SA_RESTART, so that the runner's waitpid returns on the signal and passes it on to
+    // the running tasks at once (`kill PID` reaches only this process, not its tasks).
+    struct sigaction sa {};
+    sa.sa_handler = on_study_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = 0;
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
     // Rounds: a full grid is planned whole and takes one; a threshold search plans what its results
     // so far ask for, so each round's results may ask for more (study/search.hpp).
     std::vector<StudyTask> tasks = plan_study(spec, ra->dir);
