@@ -89,10 +89,14 @@ nlohmann::json analyse_study(const StudySpec& spec, const std::vector<CollisionR
     study::BootstrapOptions bo;
     bo.replicates = spec.bootstrap;
     bo.seed = spec.seed;
+    // Joint draws of sample ids need every cell complete; a study still running (or one whose
+    // runs failed) has cells with fewer samples, resampled each on its own.
+    for (const auto& c : cells) bo.joint_samples = bo.joint_samples && c.f_gro.size() == cells.front().f_gro.size();
     const study::BootstrapResult br = study::bootstrap_thresholds(cells, bo, opt);
     nlohmann::json per = nlohmann::json::array();
     for (std::size_t i = 0; i < br.phi.size(); ++i) per.push_back({{"phi", br.phi[i]}, {"m_v1_g", interval_json(br.m_v1_kg[i], 1e3)}});
-    out["bootstrap"] = {{"replicates", br.replicates}, {"m_v1", per}, {"k", interval_json(br.k, 1)},
+    out["bootstrap"] = {{"replicates", br.replicates}, {"resampling", bo.joint_samples ? "joint sample ids" : "each cell"},
+                        {"m_v1", per}, {"k", interval_json(br.k, 1)},
                         {"A_g", interval_json(br.A_kg, 1e3)}, {"k_prime", interval_json(br.k_prime, 1)}};
   }
   return out;
