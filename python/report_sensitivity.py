@@ -15,6 +15,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 
 def load(d):
@@ -61,6 +62,11 @@ def fig_forest(s, out):
                 xerr = [[v - lo if lo else 0], [hi - v if hi else 0]]
                 ax.errorbar([v], [y + 0.12], xerr=xerr, fmt="o", color="C0", capsize=3,
                             label="logistic MLE, profile 68%" if i == 0 else None)
+                # An interval open on one side (the profile never falls by 0.5 there): an arrow.
+                if not hi:
+                    ax.annotate("", xy=(v * 2, y + 0.12), xytext=(v, y + 0.12), arrowprops=dict(arrowstyle="->", color="C0"))
+                if not lo:
+                    ax.annotate("", xy=(v / 2, y + 0.12), xytext=(v, y + 0.12), arrowprops=dict(arrowstyle="->", color="C0"))
                 if i == 0 and lo and hi:
                     ax.axvspan(lo, hi, color="C0", alpha=0.12)
             elif lg.get("lower_bound_g"):
@@ -77,6 +83,7 @@ def fig_forest(s, out):
                 ax.errorbar([v], [y - 0.12], xerr=xerr, fmt="s", mfc="white", color="C3", capsize=3,
                             label="interpolation, bootstrap 16-84%" if i == 0 else None)
         ax.set_xscale("log")
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_xlabel("mass (g)")
         ax.set_title(label or "", fontsize=10)
         ax.grid(True, axis="x", alpha=0.3)
