@@ -83,6 +83,8 @@ def fig_forest(s, out):
                 ax.errorbar([v], [y - 0.12], xerr=xerr, fmt="s", mfc="white", color="C3", capsize=3,
                             label="interpolation, bootstrap 16-84%" if i == 0 else None)
         ax.set_xscale("log")
+        x0, x1 = ax.get_xlim()
+        ax.set_xlim(x0 / 2.5, x1 * 2.5)  # room for the arrows of open intervals and bounds
         ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_xlabel("mass (g)")
         ax.set_title(label or "", fontsize=10)
