@@ -1,6 +1,7 @@
 // `dustagg study run|task|slurm|collect`: a whole study from one TOML file.
 #include <fmt/core.h>
 #include <mpi.h>
+#include <signal.h>
 
 #include <algorithm>
 #include <atomic>
@@ -18,6 +19,7 @@
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/study/collect.hpp"
 #include "dustagg/study/runner.hpp"
+#include "dustagg/study/sensitivity.hpp"
 #include "dustagg/study/slurm.hpp"
 
 namespace fs = std::filesystem;
@@ -58,6 +60,7 @@ void validate_grid(const StudySpec& s, const std::string& file) {
 StudySpec prepare_directory(const std::string& file, const std::string& dir, bool force) {
   const StudySpec spec = read_study_file(file);
   validate_grid(spec, file);
+  for (const StudyVariant& v : spec.variants) validate_grid(v.spec, file + " (variant " + v.name + ")");
   const std::string resolved = study_json(spec).dump(2) + "\n";
   const fs::path recorded = fs::path(dir) / "study.json";
   if (fs::exists(recorded) && read_text(recorded.string()) != resolved && !force)
@@ -68,6 +71,10 @@ StudySpec prepare_directory(const std::string& file, const std::string& dir, boo
   write_text_atomically(recorded.string(), resolved);
   write_text_atomically((fs::path(dir) / "study.toml").string(), read_text(file));
   write_text_atomically(material_path(dir), material_toml(spec.material));
+  for (const StudyVariant& v : spec.variants) {
+    fs::create_directories(fs::path(variant_dir(dir, v.name)) / "prep");
+    write_text_atomically(material_path(variant_dir(dir, v.name)), material_toml(v.spec.material));
+  }
   return spec;
 }
 
@@ -87,6 +94,12 @@ void print_collect(const CollectReport& r, const std::string& dir) {
                r.shadow_outcome_changes);
   if (r.results.contains("m_v1_g"))
     for (const auto& [phi, m] : r.results["m_v1_g"].items()) fmt::print("  phi {}: m_v1 = {:.3e} g\n", phi, m.get<double>());
+  if (!r.sensitivity.is_null()) {
+    fmt::print("  variants: {} collisions ({} missing), {:.4g} particle-steps; {} and {}\n", r.variant_collisions,
+               r.variant_missing, r.particle_steps_variants, (fs::path(dir) / "sensitivity.json").string(),
+               (fs::path(dir) / "sensitivity.csv").string());
+    fmt::print("{}", sensitivity_table(r.sensitivity));
+  }
 }
 }  // namespace
 
@@ -119,8 +132,14 @@ void add_study_command(CLI::App& app) {
     opt.program = self_executable();
     opt.log_dir = (fs::path(ra->dir) / "logs").string();
     opt.progress = !ra->quiet && rank == 0;
-    std::signal(SIGINT, on_study_signal);
-    std::signal(SIGTERM, on_study_signal);
+    // Without SA_RESTART, so that the runner's waitpid returns on the signal and passes it on to
+    // the running tasks at once (`kill PID` reaches only this process, not its tasks).
+    struct sigaction sa {};
+    sa.sa_handler = on_study_signal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = 0;
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
     // Rounds: a full grid is planned whole and takes one; a threshold search plans what its results
     // so far ask for, so each round's results may ask for more (study/search.hpp).
     std::vector<StudyTask> tasks = plan_study(spec, ra->dir);
