@@ -7,7 +7,8 @@ Reads the CSV written by `dustagg compress` (standard library only), averages th
 pressure over the rows with |phi - phi_k| < half the bin width around each phi_k (the
 instantaneous virial fluctuates; PHYSICS.md 6.4 asks for time averages), and prints a markdown
 table: phi, P (Pa), P_comp (Pa), P / P_comp, mean coordination and the Arakawa et al. (2019)
-value 2 + 9.38 phi^1.62. With --compare, a second log (e.g. the same sample at a third of the
+value 2 + 9.38 phi^1.62. P_comp is the log's own P_comp_Pa column (the program's one definition,
+build/compress.cpp compressive_strength, at each row's phi), averaged over the same rows as P. With --compare, a second log (e.g. the same sample at a third of the
 strain rate: the quasi-static check of 6.2) is averaged the same way and the relative
 difference of the pressures is printed.
 """
@@ -15,8 +16,6 @@ import argparse
 import csv
 import math
 import sys
-
-PHI_MAX = math.sqrt(2) * math.pi / 6
 
 
 def load(path):
@@ -36,17 +35,11 @@ def binned(rows, phis, half):
             continue
         out.append({
             "P": sum(r["pressure_Pa"] for r in sel) / len(sel),
-            "Pcomp": sel[0]["P_comp_Pa"] * 0 + pcomp(p, sel[0]),
+            "Pcomp": sum(r["P_comp_Pa"] for r in sel) / len(sel),
             "z": sum(r["mean_coordination"] for r in sel) / len(sel),
             "n": len(sel),
         })
     return out
-
-
-def pcomp(phi, row):
-    # P_comp scales as (1/phi - 1/phi_max)^-3; the log carries E_roll / r1^3 implicitly in P_comp_Pa.
-    scale = row["P_comp_Pa"] * (1 / row["phi"] - 1 / PHI_MAX) ** 3
-    return scale * (1 / phi - 1 / PHI_MAX) ** -3
 
 
 def main(argv):

@@ -245,7 +245,7 @@ def fig_pressure(d, out, pressure_scale):
         ok = P > 0
         ax.plot(phi[ok], P[ok], "-", lw=1, label=os.path.basename(p)[:-4])
     g = np.linspace(0.05, 0.6, 200)
-    ax.plot(g, pressure_scale * (1 / g - 1 / PHI_MAX) ** -3, "k--", lw=2, label="P_comp (Tatsuuma+23)")
+    ax.plot(phi, [float(x["P_comp_Pa"]) for x in r], "k--", lw=2, label="P_comp (Tatsuuma+23)")
     ax.set_yscale("log")
     ax.set_xlabel("filling factor phi")
     ax.set_ylabel("pressure (Pa)")
