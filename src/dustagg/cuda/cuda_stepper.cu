@@ -30,6 +30,7 @@
 #include <utility>
 
 #include "dustagg/cuda/sort_schedule.hpp"
+#include "dustagg/engine/box.hpp"
 #include "dustagg/physics/contact_law.hpp"
 
 namespace dustagg {
@@ -77,28 +78,6 @@ class Buffer {
 
 using Pair = std::array<int32_t, 2>;
 
-// Box::minimum_image and Box::relative_velocity (engine/box.hpp) for the device, operation for
-// operation. (box.hpp belongs to the engine; marking it DUSTAGG_HD would make these one.)
-struct DeviceBox {
-  bool periodic;
-  double L, Ldot;
-};
-__device__ inline Vec3 minimum_image(const DeviceBox& b, const Vec3& a, const Vec3& c, ImageShift& s) {
-  Vec3 r = a - c;
-  if (!b.periodic) { s = {0, 0, 0}; return r; }
-  for (int k = 0; k < 3; ++k) {
-    const double n = std::nearbyint(r[k] / b.L);
-    s[k] = static_cast<int32_t>(n);
-    r[k] -= n * b.L;
-  }
-  return r;
-}
-__device__ inline Vec3 relative_velocity(const DeviceBox& b, const Vec3& va, const Vec3& vb, const ImageShift& s) {
-  Vec3 r = va - vb;
-  if (b.periodic) r -= b.Ldot * Vec3(s[0], s[1], s[2]);
-  return r;
-}
-
 struct Scalars {
   ChannelEnergy broken;
   double created;
@@ -113,7 +92,7 @@ constexpr int kBlock = 256;
 inline unsigned blocks(std::size_t n) { return static_cast<unsigned>((n + kBlock - 1) / kBlock); }
 constexpr uint32_t kEmpty = 0xFFFFFFFFu;
 
-__global__ void predict(int n, Vec3* x, Vec3* v, const Vec3* f, double dt, double hdt, DeviceBox box) {
+__global__ void predict(int n, Vec3* x, Vec3* v, const Vec3* f, double dt, double hdt, Box box) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= n) return;
   Vec3 xi = x[i], vi = v[i];
@@ -135,7 +114,7 @@ __global__ void predict(int n, Vec3* x, Vec3* v, const Vec3* f, double dt, doubl
 
 struct StepConstants {
   ContactParams p;
-  DeviceBox box;
+  Box box;
   double dt, spin_m, rot_m, break_d, touch2;
 };
 
@@ -151,7 +130,7 @@ __global__ void evaluate_contacts(int live, const Pair* pair, ContactState* stat
   st.n1 = renormalized(rotation_matrix_step(sc.dt * wi + sc.rot_m * mi) * st.n1);
   st.n2 = renormalized(rotation_matrix_step(sc.dt * wj + sc.rot_m * mj) * st.n2);
   ImageShift s = shift[c];
-  const Vec3 r12 = minimum_image(sc.box, x[i], x[j], s);
+  const Vec3 r12 = sc.box.minimum_image(x[i], x[j], s);
   shift[c] = s;
   const ContactGeometry g = contact_geometry(r12, p.r1);
   ChannelEnergy dis = dissipated[c];
@@ -163,7 +142,7 @@ __global__ void evaluate_contacts(int live, const Pair* pair, ContactState* stat
     k.r12 = r12;
     k.dw_old = wi - wj;
     k.dw_pred = (wi + sc.spin_m * mi) - (wj + sc.spin_m * mj);
-    k.v_rel_half = relative_velocity(sc.box, v[i], v[j], s);
+    k.v_rel_half = sc.box.relative_velocity(v[i], v[j], s);
     const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
     loads[c] = ContactLaw::full<true>(p, g, 1.0 / g.d, fn, k, sc.dt, st, dis);
     broken[c] = 0;
@@ -253,7 +232,7 @@ template <bool kWrite>
 __device__ inline void consider(int i, int j, const Vec3* x, const StepConstants& sc, const Adjacency& a, int& found,
                                 uint64_t* out) {
   ImageShift s;
-  const Vec3 r = minimum_image(sc.box, x[i], x[j], s);
+  const Vec3 r = sc.box.minimum_image(x[i], x[j], s);
   if (norm2(r) <= sc.touch2 && !bonded(i, j, a.count, a.adj, a.width, a.pair)) {
     if constexpr (kWrite) out[found] = (static_cast<uint64_t>(i) << 32) | static_cast<uint32_t>(j);
     ++found;
@@ -317,7 +296,7 @@ __global__ void evaluate_new(int nn, const uint64_t* keys, const Vec3* x, const 
   const int i = static_cast<int>(keys[k] >> 32), j = static_cast<int>(keys[k] & 0xFFFFFFFFu);
   NewContact nc;
   nc.pair = {i, j};
-  const Vec3 r12 = minimum_image(sc.box, x[i], x[j], nc.shift);
+  const Vec3 r12 = sc.box.minimum_image(x[i], x[j], nc.shift);
   const ContactGeometry g = contact_geometry(r12, p.r1);
   nc.state = new_contact_state(g.nc);
   nc.dissipated = ChannelEnergy{};
@@ -325,7 +304,7 @@ __global__ void evaluate_new(int nn, const uint64_t* keys, const Vec3* x, const 
   kin.r12 = r12;
   kin.dw_old = w[i] - w[j];
   kin.dw_pred = (w[i] + sc.spin_m * m[i]) - (w[j] + sc.spin_m * m[j]);
-  kin.v_rel_half = relative_velocity(sc.box, v[i], v[j], nc.shift);
+  kin.v_rel_half = sc.box.relative_velocity(v[i], v[j], nc.shift);
   const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
   nc.load = ContactLaw::full<true>(p, g, 1.0 / g.d, fn, kin, sc.dt, nc.state, nc.dissipated);
   nc.u0 = jkr::energy(2 * p.r1 - norm(r12));  // what a contact made at delta > 0 skipped (A31)
@@ -577,7 +556,7 @@ void CudaStepper::step_on_device() {
   const double dt = host_.dt, hdt = 0.5 * dt, spin_c = hdt * (1.0 / p.I1);
   StepConstants sc;
   sc.p = p;
-  sc.box = {host_.box.periodic, host_.box.L, host_.box.Ldot};
+  sc.box = host_.box;
   sc.dt = dt;
   sc.spin_m = dt / p.I1;
   sc.rot_m = 0.5 * dt * dt * (1.0 / p.I1);

@@ -1,10 +1,12 @@
 #pragma once
 // Simulation box: open, or a cubic periodic cell [0, L)^3 whose side may change with time
-// (moving periodic boundaries of Kataoka et al. 2013, PHYSICS.md 6.1-6.3).
+// (moving periodic boundaries of Kataoka et al. 2013, PHYSICS.md 6.1-6.3). DUSTAGG_HD: the CUDA
+// backend's kernels call these very functions (physics/host_device.hpp).
 #include <array>
 #include <cmath>
 #include <cstdint>
 
+#include "dustagg/physics/host_device.hpp"
 #include "dustagg/physics/vec3.hpp"
 
 namespace dustagg {
@@ -17,7 +19,7 @@ struct Box {
   double Ldot = 0;  // its rate of change; image j + L s moves with v_j + Ldot s
 
   // Minimum-image vector r = a - b - L s and the shift s that realises it.
-  Vec3 minimum_image(const Vec3& a, const Vec3& b, ImageShift& s) const {
+  DUSTAGG_HD Vec3 minimum_image(const Vec3& a, const Vec3& b, ImageShift& s) const {
     Vec3 r = a - b;
     if (!periodic) { s = {0, 0, 0}; return r; }
     for (int k = 0; k < 3; ++k) {
@@ -27,11 +29,11 @@ struct Box {
     }
     return r;
   }
-  Vec3 minimum_image(const Vec3& a, const Vec3& b) const { ImageShift s; return minimum_image(a, b, s); }
-  Vec3 shift_vector(const ImageShift& s) const { return {s[0] * L, s[1] * L, s[2] * L}; }
+  DUSTAGG_HD Vec3 minimum_image(const Vec3& a, const Vec3& b) const { ImageShift s; return minimum_image(a, b, s); }
+  DUSTAGG_HD Vec3 shift_vector(const ImageShift& s) const { return {s[0] * L, s[1] * L, s[2] * L}; }
   // v_a - v_b of a pair whose b is seen through the image shift s (the image b + L s moves with
   // v_b + Ldot s).
-  Vec3 relative_velocity(const Vec3& va, const Vec3& vb, const ImageShift& s) const {
+  DUSTAGG_HD Vec3 relative_velocity(const Vec3& va, const Vec3& vb, const ImageShift& s) const {
     Vec3 r = va - vb;
     if (periodic) r -= Ldot * Vec3(s[0], s[1], s[2]);
     return r;
