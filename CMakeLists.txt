@@ -42,6 +42,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(SQLite3 REQUIRED)
+find_package(ZLIB REQUIRED)  # VTK snapshots, --encoding zlib (Debian zlib1g-dev)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 # XXH64 checksums of every binary file (io/record.cpp).

@@ -2,8 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <zlib.h>
+
+#include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <ostream>
+#include <stdexcept>
 
 #include "dustagg/io/atomic_file.hpp"
 
@@ -11,7 +16,7 @@ namespace dustagg {
 
 namespace {
 
-// VTK's inline binary: base64 of a UInt32 byte count followed by the raw little-endian values.
+// RFC 4648 base64, padded (VTK's inline binary arrays).
 std::string base64(const std::string& bytes) {
   static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
   std::string out;
@@ -25,14 +30,38 @@ std::string base64(const std::string& bytes) {
   return out;
 }
 
+// VTK's zlib-compressed binary (vtkZLibDataCompressor): the bytes cut into blocks of kBlock,
+// each deflated on its own, after a header of UInt32 words [blocks, block size, size of the
+// last partial block (0: none), compressed size of each block]. Inline, header and blocks are
+// base64-encoded separately, as VTK's own writer does and its reader expects.
+constexpr std::size_t kBlock = 1 << 15;  // VTK's default block size
+
+std::string zlib_blob(const char* data, std::size_t bytes) {
+  const std::size_t blocks = (bytes + kBlock - 1) / kBlock;
+  std::vector<uint32_t> header{static_cast<uint32_t>(blocks), static_cast<uint32_t>(kBlock),
+                               static_cast<uint32_t>(bytes % kBlock)};
+  std::string deflated;
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const std::size_t len = std::min(kBlock, bytes - b * kBlock);
+    uLongf out_len = compressBound(static_cast<uLong>(len));
+    std::string out(out_len, '\0');
+    if (compress2(reinterpret_cast<Bytef*>(out.data()), &out_len, reinterpret_cast<const Bytef*>(data + b * kBlock),
+                  static_cast<uLong>(len), Z_BEST_COMPRESSION) != Z_OK)
+      throw std::runtime_error("vtk: zlib compression failed");
+    deflated.append(out.data(), out_len);
+    header.push_back(static_cast<uint32_t>(out_len));
+  }
+  return base64(std::string(reinterpret_cast<const char*>(header.data()), header.size() * 4)) + base64(deflated);
+}
+
 class VtpArrays {
  public:
-  VtpArrays(std::ostream& o, VtkEncoding e) : o_(o), binary_(e == VtkEncoding::Base64) {}
+  VtpArrays(std::ostream& o, VtkEncoding e) : o_(o), e_(e) {}
 
   // values: rows x comps; `digits` only for ascii (binary keeps every bit).
   void f64(const char* name, int comps, const std::vector<double>& values, int digits = 6) {
     open("Float64", name, comps);
-    if (binary_) return blob(values.data(), values.size() * sizeof(double));
+    if (e_ != VtkEncoding::Ascii) return blob(values.data(), values.size() * sizeof(double));
     for (std::size_t i = 0; i < values.size(); ++i)
       o_ << fmt::format("{:.{}e}", values[i], digits) << ((i + 1) % comps == 0 ? '\n' : ' ');
     o_ << "</DataArray>\n";
@@ -40,7 +69,7 @@ class VtpArrays {
   template <class T>
   void ints(const char* type, const char* name, const std::vector<T>& values) {
     open(type, name, 1);
-    if (binary_) return blob(values.data(), values.size() * sizeof(T));
+    if (e_ != VtkEncoding::Ascii) return blob(values.data(), values.size() * sizeof(T));
     for (T v : values) o_ << static_cast<int64_t>(v) << '\n';
     o_ << "</DataArray>\n";
   }
@@ -50,9 +79,15 @@ class VtpArrays {
     o_ << "<DataArray type=\"" << type << "\"";
     if (*name) o_ << " Name=\"" << name << "\"";
     if (comps > 1) o_ << " NumberOfComponents=\"" << comps << "\"";
-    o_ << " format=\"" << (binary_ ? "binary" : "ascii") << "\">\n";
+    o_ << " format=\"" << (e_ == VtkEncoding::Ascii ? "ascii" : "binary") << "\">\n";
   }
+  // VTK's inline binary: base64 of a UInt32 byte count followed by the raw little-endian
+  // values, or the compressed blocks above.
   void blob(const void* data, std::size_t bytes) {
+    if (e_ == VtkEncoding::Zlib) {
+      o_ << zlib_blob(static_cast<const char*>(data), bytes) << "\n</DataArray>\n";
+      return;
+    }
     std::string raw(4 + bytes, '\0');
     const auto count = static_cast<uint32_t>(bytes);
     std::memcpy(raw.data(), &count, 4);
@@ -60,7 +95,7 @@ class VtpArrays {
     o_ << base64(raw) << "\n</DataArray>\n";
   }
   std::ostream& o_;
-  bool binary_;
+  VtkEncoding e_;
 };
 
 template <class F>
@@ -91,7 +126,8 @@ void write_vtp(const std::string& path, const Aggregate& agg, const MaterialCons
   for (std::size_t i = 0; i < n; ++i) { connectivity[i] = static_cast<int64_t>(i); offsets[i] = static_cast<int64_t>(i + 1); }
   write_atomically(path, [&](std::ostream& o) {
     VtpArrays a(o, encoding);
-    o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n<PolyData>\n";
+    o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\""
+      << (encoding == VtkEncoding::Zlib ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n<PolyData>\n";
     o << fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n", n, n);
     o << "<Points>\n";
     a.f64("", 3, flat(agg.particles.x, [&](double x) { return x * c.delta_c_m; }), 10);

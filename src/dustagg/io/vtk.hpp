@@ -1,6 +1,8 @@
 #pragma once
-// VTK XML PolyData snapshots (.vtp, vertices only; ascii arrays, or inline base64 binary ones,
-// exact, a little smaller) and the .pvd index that OVITO and ParaView open. Array names follow
+// VTK XML PolyData snapshots (.vtp, vertices only) and the .pvd index that OVITO and ParaView
+// open. Arrays ascii (positions to 11 significant digits, the rest to 7), or inline binary,
+// every bit kept: base64 of the raw values, or of VTK's zlib-compressed blocks
+// (compressor="vtkZLibDataCompressor", the smallest; docs/formats.md gives measured sizes). Array names follow
 // OVITO's automatic mapping (id, radius, v, omega, type).
 #include <string>
 #include <vector>
@@ -15,7 +17,7 @@ struct ScalarArray {
   std::vector<double> values;  // one per monomer
 };
 
-enum class VtkEncoding { Ascii, Base64 };
+enum class VtkEncoding { Ascii, Base64, Zlib };
 
 // Positions in metres; adds per-monomer coordination and aggregate (body / component) id.
 void write_vtp(const std::string& path, const Aggregate& agg, const MaterialConstants& c,
