@@ -11,6 +11,7 @@
 
 #include "dustagg/io/aggregate_file.hpp"
 #include "dustagg/io/input_error.hpp"
+#include "dustagg/io/legacy_checkpoint.hpp"
 #include "dustagg/io/manifest.hpp"
 
 namespace fs = std::filesystem;
@@ -85,9 +86,8 @@ System engine_from(const RecordReader& r) {
   return sys;
 }
 
-Checkpoint read_one(const std::string& path, const std::string& driver, const std::function<void(const RecordReader&)>& extra,
+Checkpoint read_one(const RecordReader& r, const std::string& driver, const std::function<void(const RecordReader&)>& extra,
                     nlohmann::json& identity_out) {
-  const RecordReader r(path, kCheckpointRecord);
   const auto& d = r.field(r.header(), "driver");
   if (!d.is_string() || d.get<std::string>() != driver) r.fail("is a checkpoint of `" + d.dump() + "`, not of `" + driver + "`");
   Checkpoint ck;
@@ -101,18 +101,34 @@ Checkpoint read_one(const std::string& path, const std::string& driver, const st
   return ck;
 }
 
+nlohmann::json checkpoint_header(const std::string& driver, const nlohmann::json& identity, const nlohmann::json& run,
+                                 const System& sys) {
+  return {{"driver", driver}, {"identity", identity}, {"run", run}, {"engine", engine_json(sys)}, {"code", code_json()}};
+}
+std::vector<ArrayOut> checkpoint_arrays(const System& sys, const std::vector<ArrayOut>& extra) {
+  auto arrays = particle_contact_arrays(sys.particles(), sys.contacts());
+  arrays.push_back({"particle_books", "<f8", sys.particle_books().size(), 5, sys.particle_books().data()});
+  arrays.insert(arrays.end(), extra.begin(), extra.end());
+  return arrays;
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const std::string& driver, const nlohmann::json& identity,
                       const nlohmann::json& run, const System& sys, const std::vector<ArrayOut>& extra) {
-  auto arrays = particle_contact_arrays(sys.particles(), sys.contacts());
-  arrays.push_back({"particle_books", "<f8", sys.particle_books().size(), 5, sys.particle_books().data()});
-  arrays.insert(arrays.end(), extra.begin(), extra.end());
-  const nlohmann::json h = {{"driver", driver}, {"identity", identity}, {"run", run},
-                            {"engine", engine_json(sys)}, {"code", code_json()}};
   std::error_code ec;
   if (fs::exists(path, ec)) fs::rename(path, path + ".prev", ec);
-  write_record(path, kCheckpointRecord, h, arrays);
+  write_record(path, kCheckpointRecord, checkpoint_header(driver, identity, run, sys), checkpoint_arrays(sys, extra));
+}
+
+Checkpoint checkpoint_in_memory(const std::string& path, const std::string& driver, const nlohmann::json& identity,
+                                const nlohmann::json& run, const System& sys, const std::vector<ArrayOut>& extra,
+                                const std::function<void(const RecordReader&)>& read_extra) {
+  nlohmann::json unused;
+  return read_one(RecordReader(path, kCheckpointRecord,
+                               encode_record(kCheckpointRecord, checkpoint_header(driver, identity, run, sys),
+                                             checkpoint_arrays(sys, extra))),
+                  driver, read_extra, unused);
 }
 
 std::optional<Checkpoint> find_checkpoint(const std::string& path, const std::string& driver, const nlohmann::json& identity,
@@ -121,9 +137,14 @@ std::optional<Checkpoint> find_checkpoint(const std::string& path, const std::st
   for (const std::string& p : {path, path + ".prev"}) {
     std::error_code ec;
     if (!fs::exists(p, ec)) continue;
+    // Not damage: the run is the user's to finish with the version that wrote it, so the file is
+    // left as it is (a run that started over would overwrite it).
+    if (is_legacy_collision_checkpoint(p))
+      throw InputError(p, "is a collision checkpoint of dustagg before named fields (d9820ef or earlier), which this "
+                          "version does not resume: finish the run with that version, or use --force to start over");
     nlohmann::json found_identity;
     try {
-      Checkpoint ck = read_one(p, driver, extra, found_identity);
+      Checkpoint ck = read_one(RecordReader(p, kCheckpointRecord), driver, extra, found_identity);
       if (ck.identity != identity)
         throw InputError(p, "is a checkpoint of a different run (other inputs or options); use --force to start over");
       if (!damaged.empty()) fmt::print(stderr, "dustagg: warning: {}; continuing from the previous checkpoint {}\n", damaged, p);

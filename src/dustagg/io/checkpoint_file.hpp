@@ -39,6 +39,14 @@ void write_checkpoint(const std::string& path, const std::string& driver, const 
 std::optional<Checkpoint> find_checkpoint(const std::string& path, const std::string& driver, const nlohmann::json& identity,
                                           const std::function<void(const RecordReader&)>& extra = {});
 
+// What write_checkpoint would write, read back through every check of find_checkpoint without a
+// file (messages name `path`; the identity is not compared): how a checkpoint of an older layout
+// (io/legacy_checkpoint.hpp) is brought to today's and checked. `read_extra` reads the driver's
+// arrays from the record, as find_checkpoint's `extra` does.
+Checkpoint checkpoint_in_memory(const std::string& path, const std::string& driver, const nlohmann::json& identity,
+                                const nlohmann::json& run, const System& sys, const std::vector<ArrayOut>& extra,
+                                const std::function<void(const RecordReader&)>& read_extra = {});
+
 // Removes PATH and PATH.prev (at the end of a finished run).
 void remove_checkpoint(const std::string& path);
 

@@ -44,7 +44,10 @@ uint64_t record_checksum(std::string_view bytes, std::size_t digits_at) {
   return XXH64_digest(st.get());
 }
 
-void write_record(const std::string& path, const RecordFormat& f, nlohmann::json header, const std::vector<ArrayOut>& arrays) {
+namespace {
+
+// The header's text with the arrays table, data_bytes and the checksum key (digits '0') added.
+std::string header_text(const RecordFormat& f, nlohmann::json header, const std::vector<ArrayOut>& arrays) {
   nlohmann::json table = nlohmann::json::array();
   std::size_t offset = 0;
   for (const auto& a : arrays) {
@@ -59,40 +62,66 @@ void write_record(const std::string& path, const RecordFormat& f, nlohmann::json
   std::string text = header.dump();
   text.pop_back();  // the closing brace: the checksum goes last
   text += kChecksumKey;
-  const std::size_t digits_in_header = text.size();
   text += std::string(kDigits, '0') + "\"}";
-  const uint64_t len = text.size();
+  return text;
+}
 
-  // Hash in file order (magic, length, header with the digits as '0', data), then write.
+std::size_t array_bytes(const ArrayOut& a) { return a.rows * a.cols * dtype_size(a.dtype); }
+
+}  // namespace
+
+std::string encode_record(const RecordFormat& f, nlohmann::json header, const std::vector<ArrayOut>& arrays) {
+  const std::string text = header_text(f, std::move(header), arrays);
+  const uint64_t len = text.size();
+  std::string out(f.magic);
+  out.append(reinterpret_cast<const char*>(&len), 8);
+  out.append(text);
+  for (const auto& a : arrays)
+    if (const std::size_t bytes = array_bytes(a)) out.append(static_cast<const char*>(a.data), bytes);
+  const std::size_t digits_at = f.magic.size() + 8 + text.size() - kDigits - 2;
+  out.replace(digits_at, kDigits, hex16(record_checksum(out, digits_at)));
+  return out;
+}
+
+void write_record(const std::string& path, const RecordFormat& f, nlohmann::json header, const std::vector<ArrayOut>& arrays) {
+  std::string text = header_text(f, std::move(header), arrays);
+  const uint64_t len = text.size();
+  // Hash in file order (magic, length, header with the digits as '0', data), then write: the
+  // arrays are streamed, never copied (a checkpoint may hold 10^6 monomers).
   const std::unique_ptr<XXH64_state_t, decltype(&XXH64_freeState)> st(XXH64_createState(), &XXH64_freeState);
   XXH64_reset(st.get(), 0);
   XXH64_update(st.get(), f.magic.data(), f.magic.size());
   XXH64_update(st.get(), &len, 8);
   XXH64_update(st.get(), text.data(), text.size());
-  for (const auto& a : arrays) XXH64_update(st.get(), a.data, a.rows * a.cols * dtype_size(a.dtype));
-  text.replace(digits_in_header, kDigits, hex16(XXH64_digest(st.get())));
+  for (const auto& a : arrays) XXH64_update(st.get(), a.data, array_bytes(a));
+  text.replace(text.size() - kDigits - 2, kDigits, hex16(XXH64_digest(st.get())));
 
   write_atomically(path, [&](std::ostream& o) {
     o.write(f.magic.data(), static_cast<std::streamsize>(f.magic.size()));
     o.write(reinterpret_cast<const char*>(&len), 8);
     o << text;
-    for (const auto& a : arrays)
-      o.write(static_cast<const char*>(a.data), static_cast<std::streamsize>(a.rows * a.cols * dtype_size(a.dtype)));
+    for (const auto& a : arrays) o.write(static_cast<const char*>(a.data), static_cast<std::streamsize>(array_bytes(a)));
   }, true);
 }
 
-RecordReader::RecordReader(const std::string& path, const RecordFormat& f) : path_(path) {
+std::string read_whole_file(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) fail("cannot open (missing file?)");
-  if (!std::filesystem::is_regular_file(path, ec)) fail("is not a regular file");
-  {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) fail("cannot open for reading");
-    const auto size = std::filesystem::file_size(path, ec);
-    if (ec) fail("cannot read its size");
-    raw_.resize(size);
-    if (!in.read(raw_.data(), static_cast<std::streamsize>(size))) fail("cannot read (I/O error)");
-  }
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, "cannot open (missing file?)");
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path, "is not a regular file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot open for reading");
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(path, "cannot read its size");
+  std::string raw(size, '\0');
+  if (!in.read(raw.data(), static_cast<std::streamsize>(size))) throw InputError(path, "cannot read (I/O error)");
+  return raw;
+}
+
+RecordReader::RecordReader(const std::string& path, const RecordFormat& f) : RecordReader(path, f, read_whole_file(path)) {}
+
+RecordReader::RecordReader(const std::string& path, const RecordFormat& f, std::string bytes)
+    : path_(path), raw_(std::move(bytes)) {
+
   const std::string noun(f.format);
   const std::size_t m = f.magic.size();
   if (raw_.size() < m || std::string_view(raw_).substr(0, m) != f.magic) fail("not a " + noun + " file (bad magic)");

@@ -31,15 +31,22 @@ struct RecordFormat {
   int checksum_since;          // versions from this one on must carry the checksum
 };
 
-// Writes magic, header (with `arrays`, `data_bytes` and the checksum added) and data atomically.
+// Magic, header (with `arrays`, `data_bytes` and the checksum added) and data: the file's bytes.
+std::string encode_record(const RecordFormat& fmt, nlohmann::json header, const std::vector<ArrayOut>& arrays);
+// The same, written atomically.
 void write_record(const std::string& path, const RecordFormat& fmt, nlohmann::json header,
                   const std::vector<ArrayOut>& arrays);
+
+// A whole file's bytes; InputError when it is missing, not a regular file or unreadable.
+std::string read_whole_file(const std::string& path);
 
 // Reads and verifies a whole record; every problem is an InputError naming the file (and the
 // array). An old file without a checksum (version < checksum_since) reads with a warning on stderr.
 class RecordReader {
  public:
   RecordReader(const std::string& path, const RecordFormat& fmt);
+  // The record in `bytes` (a file's content, or one built in memory); messages name `path`.
+  RecordReader(const std::string& path, const RecordFormat& fmt, std::string bytes);
 
   const nlohmann::json& header() const { return header_; }
   const std::string& path() const { return path_; }
