@@ -2,12 +2,15 @@
 DEB_PACKAGES := build-essential cmake pkg-config git libcli11-dev libtomlplusplus-dev nlohmann-json3-dev \
                 libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin \
                 python3 python3-numpy python3-matplotlib \
-                libxxhash-dev python3-xxhash python3-vtk9 python3-dev pybind11-dev python3-pandas python3-pytest \
+                libxxhash-dev zlib1g-dev python3-xxhash python3-vtk9 python3-dev pybind11-dev python3-pandas python3-pytest \
                 xvfb xauth util-linux
+# Only for the coverage-guided fuzzing of the readers (`make fuzz`), not for `make test`.
+FUZZ_PACKAGES := clang libclang-rt-14-dev libomp-dev
+FUZZ_SECONDS ?= 600
 BIN := build/bin/dustagg
 JOBS ?= 2
 
-.PHONY: all deps build demo test bench validation clean
+.PHONY: all deps build demo test bench validation fuzz clean
 
 all: build
 
@@ -30,5 +33,9 @@ bench: build
 validation: build
 	@ctest --test-dir build -L validation --output-on-failure
 
+fuzz: deps
+	@./tools/ensure_deps.sh $(FUZZ_PACKAGES)
+	@nice -n 19 validation/fuzz/run.sh $(FUZZ_SECONDS)
+
 clean:
-	rm -rf build build-debug build-asan
+	rm -rf build build-debug build-asan build-fuzz

@@ -60,7 +60,7 @@ Material parse_material(const toml::table& t, const std::string& where) {
       else throw InputError(at, "unknown value '" + *v + "' (two_body, material_shear, seizinger)");
       continue;
     }
-    auto number = [&]() {
+    auto number = [&, &node = node]() {  // a named capture: clang 14 cannot capture a structured binding
       if (!node.is_number()) throw InputError(at, "must be a number");
       const double v = *node.value<double>();
       if (!std::isfinite(v)) throw InputError(at, "must be finite");
