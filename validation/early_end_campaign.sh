@@ -9,10 +9,10 @@
 #   validation/early_end_campaign.sh [STUDY.toml [DIR]]      (environment: JOBS=2, TABLE_ONLY=1, BIN=PATH)
 #
 # STUDY.toml: the campaign's study file. The default, studies/early_end_campaign.toml, is the full
-# campaign (16384-monomer BCCA cells at phi 0.45 and 0.5, 96 collisions at 3.2-20 m/s, 4 samples):
-# its preparation alone takes days on 2 cores (docs/preparation.md); on a cluster prepare it with
-# `dustagg study slurm` first. studies/early_end_small.toml is the small campaign of
-# docs/collisions.md (1024-monomer cells). DIR: the study directory (early-end-campaign).
+# campaign (16384-monomer BCCA cells at phi 0.45 and 0.5 compressed at C_v = 1e-4, 2 samples,
+# R = 18 and 22 r1, 40 collisions at 3.2-20 m/s): hours on 2 cores; on a cluster run it with
+# `dustagg study slurm`. studies/early_end_small.toml is the small campaign of docs/collisions.md
+# (1024-monomer cells). DIR: the study directory (early-end-campaign).
 # Restartable: the study skips finished tasks and resumes interrupted collisions; TABLE_ONLY=1
 # prints the table of what has finished.
 set -euo pipefail
