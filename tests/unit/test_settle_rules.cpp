@@ -54,6 +54,20 @@ TEST(SettleRules, LongStretchThenSnapIsABounceNotAStick) {
   EXPECT_FALSE(r.first()->sticks());
 }
 
+// A long stretch whose d(delta)/dt flicks positive for one sample at t = 200 (internal vibration,
+// not a return) and which snaps at t = 300: the flicker arms the sticking rule with a stretch of
+// 190 (from t = 10), so it could fire only at t = 390; the snap disarms it first, and the bounce is
+// settled 2 / 0.5 = 4 after the snap. A rule that fired at the turn, or waited less than 100, fails.
+TEST(SettleRules, FalseTurnDuringALongStretchIsCoveredByTheWait) {
+  const Series s{[](double t) { return t < 10 ? 1.0 : (t == 200 ? 0.3 : -0.5); },
+                 [](double t) { return t < 2 || t >= 300 ? 0.0 : 1.0; }};
+  const SettleRules r = run(s, 600);
+  EXPECT_FALSE(r.stick().has_value());
+  ASSERT_TRUE(r.bounce().has_value());
+  EXPECT_EQ(r.bounce()->t, 304.0);
+  EXPECT_FALSE(r.first()->sticks());
+}
+
 // A bounce that leaves monomers on the other body: contacts between the bodies remain for ever
 // (the old --stop-when-separated never fired), but the largest cluster is below the criterion.
 // Separation at t = 25, receding at 0.1: hold 20, so t = 45, with the transferred f_gro.
