@@ -61,11 +61,10 @@ TEST(SettleRules, LongStretchThenSnapIsABounceNotAStick) {
 TEST(SettleRules, FalseTurnDuringALongStretchIsCoveredByTheWait) {
   const Series s{[](double t) { return t < 10 ? 1.0 : (t == 200 ? 0.3 : -0.5); },
                  [](double t) { return t < 2 || t >= 300 ? 0.0 : 1.0; }};
-  const SettleRules r = run(s, 600);
-  EXPECT_FALSE(r.stick().has_value());
-  ASSERT_TRUE(r.bounce().has_value());
-  EXPECT_EQ(r.bounce()->t, 304.0);
-  EXPECT_FALSE(r.first()->sticks());
+  const auto first = run(s, 600).first();
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(first->rule, SettleRule::ApartReceding);  // a stick fired at the flicker would come first
+  EXPECT_EQ(first->t, 304.0);
 }
 
 // A bounce that leaves monomers on the other body: contacts between the bodies remain for ever
