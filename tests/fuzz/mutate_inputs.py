@@ -274,6 +274,21 @@ for k in range(24):
     out = os.path.join(W, f"study{k}")
     check("study-toml", f"{op}:{k}", ["study", "slurm", p, "-o", out], out=out)
 
+# Whole-number keys beyond their integer range or fractional: refused (exit 2), not cast (the
+# libFuzzer harness found `bcca_monomers = 2E56`, an undefined conversion).
+for key in ("seed", "samples", "bcca_monomers", "bootstrap"):
+    for bad in ("2E56", "2.5", "-3"):
+        lines = [l.split("=")[0] + "= " + bad if l.split("=")[0].strip() == key else l for l in study]
+        if not any(l.split("=")[0].strip() == key for l in study):
+            table = "[analysis]" if key == "bootstrap" else "[study]"
+            at = lines.index(table) + 1 if table in lines else len(lines)
+            if table not in lines:
+                lines.append(table); at = len(lines)
+            lines.insert(at, f"{key} = {bad}")
+        out = os.path.join(W, "study-whole")
+        check("study-toml", f"whole:{key}={bad}", ["study", "slurm", write("s.toml", ("\n".join(lines) + "\n").encode()), "-o", out],
+              out=out, want=(2,))
+
 # --- command-line values --------------------------------------------------------------------
 cli_values = ["nan", "inf", "-inf", "-1", "0", "1e400", "abc", "", "1,2", "0x10", "--", "2", "-0", "1e-320"]
 commands = [

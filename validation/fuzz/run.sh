@@ -5,7 +5,7 @@
 # (regenerated with `run.sh --seed-corpus` from build/bin/dustagg) into build-fuzz/corpus/READER,
 # and fuzzes each reader in turn; findings land in build-fuzz/findings/READER/ (crash-*, leak-*,
 # timeout-*), and the script exits 1 if there is any. Needs clang (Debian's clang package:
-# `make fuzz-deps`). Reproduce a finding: build-fuzz/validation/fuzz/fuzz_READER FILE.
+# `make fuzz-deps`). Reproduce a finding: build-fuzz/bin/fuzz_READER FILE.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root"
@@ -37,9 +37,11 @@ found=0
 for r in "${readers[@]}"; do
   mkdir -p "build-fuzz/findings/$r" "build-fuzz/corpus/$r"
   cp -n "$corpus/$r"/* "build-fuzz/corpus/$r/" 2>/dev/null || true
+  fuzzer=build-fuzz/bin/fuzz_$r
+  [[ -x $fuzzer ]] || { echo "run.sh: no fuzzer at $fuzzer (the build above did not make it)" >&2; exit 2; }
   echo "== fuzz_$r for $seconds s"
   # stderr carries the readers' warnings for each input; libFuzzer's own lines start with '#' or '=='.
-  "build-fuzz/validation/fuzz/fuzz_$r" "build-fuzz/corpus/$r" -max_total_time="$seconds" -max_len=262144 \
+  "$fuzzer" "build-fuzz/corpus/$r" -max_total_time="$seconds" -max_len=262144 \
     -artifact_prefix="build-fuzz/findings/$r/" -rss_limit_mb=4096 -print_final_stats=1 2>&1 |
     grep -E '^(#[0-9]+ +(INITED|DONE|pulse)|==[0-9]+==|stat::|SUMMARY|Done|MS:|artifact_prefix|Test unit)' || true
   if compgen -G "build-fuzz/findings/$r/*" >/dev/null; then found=1; ls -l "build-fuzz/findings/$r"; fi

@@ -70,6 +70,20 @@ struct Reader {
     if (!(v > 0)) throw InputError(where(table, key), "must be positive");
     return v;
   }
+  // A whole number in [lo, hi] (counts, seeds): a value outside an integer type's range has no
+  // integer value, and casting it would be undefined (the libFuzzer harness found
+  // `bcca_monomers = 2E56`).
+  double whole(const toml::table& t, const std::string& table, const std::string& key, double def, double lo, double hi) const {
+    const double v = number(t, table, key, def);
+    if (v != std::floor(v)) throw InputError(where(table, key), "must be a whole number");
+    if (v < lo || v > hi) {
+      std::ostringstream range;
+      range.precision(17);
+      range << "must be from " << lo << " to " << hi;
+      throw InputError(where(table, key), range.str());
+    }
+    return v;
+  }
   std::vector<double> numbers(const toml::table& t, const std::string& table, const std::string& key, bool required) const {
     const toml::node* n = t.get(key);
     std::vector<double> out;
@@ -136,9 +150,10 @@ StudySpec parse_study(const toml::table& root, const std::string& path) {
   const toml::node* name = st.get("name");
   if (!name || !name->is_string()) throw InputError(r.where("study", "name"), "missing (a string)");
   s.name = *name->value<std::string>();
-  s.seed = static_cast<uint64_t>(r.positive(st, "study", "seed", 1));
-  s.samples = static_cast<int>(r.positive(st, "study", "samples", 4));
-  s.bcca_monomers = static_cast<std::size_t>(r.positive(st, "study", "bcca_monomers", 16384));
+  // Seeds up to 2^53: the TOML number is read as a double, exact up to there.
+  s.seed = static_cast<uint64_t>(r.whole(st, "study", "seed", 1, 1, 9007199254740992.0));
+  s.samples = static_cast<int>(r.whole(st, "study", "samples", 4, 1, 1e6));
+  s.bcca_monomers = static_cast<std::size_t>(r.whole(st, "study", "bcca_monomers", 16384, 1, 1073741824.0));
   if (s.bcca_monomers & (s.bcca_monomers - 1)) throw InputError(r.where("study", "bcca_monomers"), "must be a power of two");
   if (const toml::node* mp = st.get("material_preset")) {
     if (!mp->is_string()) throw InputError(r.where("study", "material_preset"), "must be a string");
@@ -175,7 +190,7 @@ StudySpec parse_study(const toml::table& root, const std::string& path) {
   if (g.get("velocities_m_per_s")) {
     s.velocities_m_s = r.numbers(g, "grid", "velocities_m_per_s", true);
   } else {
-    const double n = r.positive(g, "grid", "velocity_count", 11);
+    const double n = r.whole(g, "grid", "velocity_count", 11, 1, 1e4);
     s.velocities_m_s = paper_velocity_grid(static_cast<int>(n));
   }
   if (s.velocities_m_s.empty()) throw InputError(r.where("grid", "velocities_m_per_s"), "empty grid");
@@ -199,7 +214,7 @@ StudySpec parse_study(const toml::table& root, const std::string& path) {
   r.check_keys(a, "analysis", {"threshold", "fit_v_max_m_per_s", "bootstrap", "coordination_radius_r1", "disk_file"});
   s.threshold = r.positive(a, "analysis", "threshold", 0.5);
   s.fit_v_max_m_s = r.positive(a, "analysis", "fit_v_max_m_per_s", 10.0);
-  s.bootstrap = static_cast<int>(r.number(a, "analysis", "bootstrap", 200));
+  s.bootstrap = static_cast<int>(r.whole(a, "analysis", "bootstrap", 200, 0, 1e7));
   s.coordination_radius_r1 = r.number(a, "analysis", "coordination_radius_r1", 0);
   if (const toml::node* d = a.get("disk_file")) {
     if (!d->is_string()) throw InputError(r.where("analysis", "disk_file"), "must be a string");
