@@ -26,7 +26,6 @@ import dustagg_io  # noqa: E402
 import report_pictures  # noqa: E402
 import report_sensitivity  # noqa: E402
 
-PHI_MAX = math.sqrt(2) * math.pi / 6
 
 
 def note(ax, text):
@@ -232,7 +231,7 @@ def fig_mv1(results, out):
     return save(fig, out, "m_v1.png")
 
 
-def fig_pressure(d, out, pressure_scale):
+def fig_pressure(d, out):
     fig, ax = plt.subplots(figsize=(6, 4.2))
     logs = sorted(glob.glob(os.path.join(d, "prep", "cell_s*.csv")))
     if not logs:
@@ -245,7 +244,6 @@ def fig_pressure(d, out, pressure_scale):
         P = np.array([float(x["pressure_Pa"]) for x in r])
         ok = P > 0
         ax.plot(phi[ok], P[ok], "-", lw=1, label=os.path.basename(p)[:-4])
-    g = np.linspace(0.05, 0.6, 200)
     ax.plot(phi, [float(x["P_comp_Pa"]) for x in r], "k--", lw=2, label="P_comp (Tatsuuma+23)")
     ax.set_yscale("log")
     ax.set_xlabel("filling factor phi")
@@ -365,16 +363,13 @@ def main(argv):
     with open(os.path.join(d, "study.json")) as f:
         study = json.load(f)
     db = sqlite3.connect(os.path.join(d, "results.sqlite"))
-    mat = study["material"]
-    xi, g, r1 = mat["xi_crit_m"], mat["gamma_J_m2"], mat["r1_m"]
-    pressure_scale = 6 * math.pi ** 2 * g * r1 * xi / r1 ** 3
     figs = []
     name, coord = fig_coordination(d, out, study)
     figs.append((name, "Coordination-number histograms of the relaxed spheres and a cross-section coloured by coordination."))
     figs.append((fig_fgro_vs_v(db, out), "Growth efficiency against impact velocity for one (phi, R): samples and mean."))
     figs.append((fig_maps(results, out), "Mean growth efficiency over (v, m) with the threshold m_crit and the fixed-slope fit."))
     figs.append((fig_mv1(results, out), "m_v1 against filling factor and against compressive strength P_comp."))
-    figs.append((fig_pressure(d, out, pressure_scale), "Compression: virial pressure against P_comp(phi) of Tatsuuma et al. (2023)."))
+    figs.append((fig_pressure(d, out), "Compression: virial pressure against P_comp(phi) of Tatsuuma et al. (2023)."))
     figs.append((fig_energy(db, out), "Energy time series of chosen collisions: delta_agg, K_agg, Delta U, dissipation by channel, U_bind."))
     figs.append((fig_efficiencies(db, out), "Conversion efficiencies against velocity (compression, transition, stretching)."))
     bound_only = not results.get("m_v1_g") and bool(results.get("m_v1_lower_g"))

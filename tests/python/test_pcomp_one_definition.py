@@ -73,7 +73,7 @@ def test_report_pressure_figure_plots_the_logs_pcomp(tmp_path, monkeypatch):
         return real_plot(self, *args, **kw)
 
     monkeypatch.setattr(matplotlib.axes.Axes, "plot", spy)
-    report.fig_pressure(str(tmp_path), str(tmp_path), float("nan"))  # no scale of its own to use
+    report.fig_pressure(str(tmp_path), str(tmp_path))  # the figure takes no pressure scale of its own
     curves = [(x, y) for label, x, y in plotted if label and label.startswith("P_comp")]
     assert len(curves) == 1
     x, y = curves[0]
