@@ -52,7 +52,6 @@ class System final : public Stepper {
   // How run() sizes its team between steps on shared cores (engine/team_governor.hpp); tests
   // force schedules on it.
   TeamGovernor& team_governor() { return governor_; }
-  const TeamGovernor& team_governor() const { return governor_; }
 
   // Systems of at most this many particles step on one thread (kParallelMin by default). Results do
   // not depend on it; tests lower it so that small systems exercise the multi-threaded paths.

@@ -68,7 +68,6 @@ class TeamGovernor {
   // (particles + contacts: what a step's cost grows with), for comparing the teams' speeds. What
   // the governor did goes into `stats`. Between windows: one clock read.
   int team_for(int64_t step, int full, double work, TeamStats& stats);
-  bool adaptive() const { return adaptive_; }
 
  private:
   enum class Phase { full, trial, recheck, reduced, probe };
