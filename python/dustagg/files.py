@@ -167,8 +167,8 @@ class Study:
         return _pandas().DataFrame(rows)
 
 
-# Fields of summary.json that say how fast or how a run was called, not what it computed.
-RUN_SPECIFIC = ("wall_s", "particle_steps_per_s", "timing_s", "team", "command", "resumed")
+# Fields of summary.json that say how fast, where (backend) or how a run was called, not what it computed.
+RUN_SPECIFIC = ("wall_s", "particle_steps_per_s", "timing_s", "team", "command", "resumed", "backend")
 
 
 def _code_without_run(code):

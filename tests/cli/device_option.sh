@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # --device (issue 15): offered by collide, compress, sphere and bench; `gpu` on a command whose
 # driver still steps the CPU System is refused with one error line and exit status 2 (not run on
-# the CPU unasked); an unknown device is a usage error. (Running `bench --device gpu` needs a GPU:
-# bench/gpu_check.sh.)
+# the CPU unasked); an unknown device is a usage error. `collide --device gpu` (issue 14: the
+# driver on the backend seam) runs on the CUDA backend where there is one, and elsewhere (no
+# CUDA in the build, or no device) is refused in one line, exit 2, with no run directory left.
+# (Running `bench --device gpu` needs a GPU: bench/gpu_check.sh.)
 # Usage: device_option.sh <dustagg-binary> <source-dir>
 set -uo pipefail
 bin=$1 fail=0 w=$(mktemp -d)
@@ -24,7 +26,21 @@ expect_refused() {
   if compgen -G "$w/res*" >/dev/null; then note "$name: left output"; return; fi
   echo "ok: $name -> $(cat "$w/err")"
 }
-expect_refused collide "$bin" collide "$w/a.agg" --velocity 1 -o "$w/res" --device gpu
+"$bin" cpe --radius 5 --phi 0.5 -o "$w/s5.agg" >/dev/null 2>&1 || note "cpe failed"
+"$bin" collide "$w/s5.agg" --velocity 5 --end-coefficient 50 -q -o "$w/res" --device gpu >"$w/out" 2>"$w/err"
+rc=$?
+if [[ $rc -eq 0 ]]; then
+  grep -q '"backend": "cuda"' "$w/res/summary.json" || note "collide --device gpu ran but summary.json does not say backend cuda"
+  echo "ok: collide --device gpu ran on the CUDA backend"
+  rm -rf "$w/res"
+elif [[ $rc -eq 2 && $(wc -l <"$w/err") -eq 1 ]] && grep -q '^dustagg: error: --device' "$w/err"; then
+  [[ -e "$w/res" ]] && note "collide --device gpu refused but left $w/res"
+  echo "ok: collide -> $(cat "$w/err")"
+else
+  note "collide --device gpu: exit status $rc, want 0 or the one-line --device error: $(head -c 300 "$w/err")"
+fi
+"$bin" collide "$w/s5.agg" --velocity 5 --end-coefficient 50 -q -o "$w/cpu" --device cpu >"$w/out" 2>"$w/err" || note "collide --device cpu failed: $(head -c 300 "$w/err")"
+grep -q '"backend": "cpu"' "$w/cpu/summary.json" 2>/dev/null || note "collide --device cpu: summary.json does not say backend cpu"
 expect_refused compress "$bin" compress "$w/a.agg" --phi 0.3 -o "$w/res" --device gpu
 expect_refused sphere "$bin" sphere "$w/a.agg" --radius 5 -o "$w/res.agg" --device gpu
 

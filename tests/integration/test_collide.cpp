@@ -15,6 +15,8 @@
 
 #include "dustagg/build/cpe.hpp"
 #include "dustagg/collide/collision_run.hpp"
+#include "dustagg/engine/reference_stepper.hpp"
+#include "stopping_stepper.hpp"
 
 namespace fs = std::filesystem;
 using namespace dustagg;
@@ -47,7 +49,7 @@ nlohmann::json read_json(const fs::path& p) {
 
 // The physics part of a summary: everything except wall-clock facts.
 nlohmann::json physics_of(nlohmann::json s) {
-  for (const char* k : {"wall_s", "particle_steps_per_s", "timing_s", "team", "resumed", "command"}) s.erase(k);
+  for (const char* k : {"wall_s", "particle_steps_per_s", "timing_s", "team", "resumed", "command", "backend"}) s.erase(k);
   return s;
 }
 
@@ -198,6 +200,50 @@ TEST(Collide, SameSeedSameSummaryAndResumeIsExact) {
   auto resumed = physics_of(read_json(cut / "summary.json"));
   auto whole = physics_of(read_json(ref / "summary.json"));
   EXPECT_EQ(resumed, whole);
+}
+
+std::string file_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+std::unique_ptr<Stepper> reference_backend(System&& s) { return std::make_unique<ReferenceStepper>(s); }
+
+// The driver on the backend seam (issue 14): the same collision stepped by the reference stepper
+// (the specification every backend is checked against) gives the CPU engine's run bit for bit:
+// summary, series and per-monomer maps. And a checkpoint written while another backend stepped
+// continues on the CPU engine as if one backend had run it all (how a GPU run continues on the
+// CPU). Fails if the driver measures or checkpoints anything the Stepper views do not carry.
+TEST(Collide, EveryBackendGivesTheSameRunAndResumesOnAnother) {
+  const std::string path = make_sphere_file("s6r.agg", 6, 0.5, 11);
+  const CollisionConfig cfg = short_config(3.0);
+  std::atomic<bool> go{false};
+  const fs::path cpu = fresh_dir("backend-cpu");
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), cpu.string(), go), RunStatus::Finished);
+  const fs::path ref = fresh_dir("backend-reference");
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), ref.string(), go, reference_backend), RunStatus::Finished);
+  const auto sc = read_json(cpu / "summary.json"), sr = read_json(ref / "summary.json");
+  EXPECT_EQ(sc["backend"], "cpu");
+  EXPECT_EQ(sr["backend"], "reference");
+  ASSERT_TRUE(sc["phases"].contains("t_contact_s")) << "the bodies must meet for this test to mean anything";
+  EXPECT_GT(sc["steps"].get<int64_t>(), 1000);
+  EXPECT_EQ(physics_of(sc), physics_of(sr));
+  for (const char* f : {"timeseries.csv", "monomer_dissipation.csv"})
+    EXPECT_EQ(file_text(cpu / f), file_text(ref / f)) << f;
+
+  // Cut while the reference stepper ran (after 1500 of its ~2500 run() calls: past the contact at
+  // a quarter of the run), resumed
+  // by the CPU engine.
+  const fs::path cut = fresh_dir("backend-cut");
+  std::atomic<bool> stop{false};
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), cut.string(), stop, tsupport::stopping_after(reference_backend, &stop, 1500)),
+            RunStatus::Interrupted);
+  ASSERT_TRUE(fs::exists(cut / "checkpoint.bin"));
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), cut.string(), go), RunStatus::Finished);
+  const auto resumed = read_json(cut / "summary.json");
+  EXPECT_TRUE(resumed["resumed"].get<bool>());
+  EXPECT_EQ(physics_of(resumed), physics_of(sc));
+  EXPECT_EQ(file_text(cut / "timeseries.csv"), file_text(cpu / "timeseries.csv"));
 }
 
 TEST(Collide, CheckpointOfAnotherRunIsRefused) {

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "dustagg/engine/system.hpp"
+#include "dustagg/io/input_error.hpp"
 #if defined(DUSTAGG_HAVE_CUDA)
 #include "dustagg/cuda/cuda_stepper.hpp"
 #endif
@@ -27,6 +28,16 @@ std::unique_ptr<Stepper> make_stepper(System&& sys, Device device) {
 #else
   throw std::runtime_error("this build has no CUDA backend (configure with -DDUSTAGG_CUDA=ON)");
 #endif
+}
+
+StepperFactory stepper_factory(Device device) {
+  return [device](System&& sys) {
+    try {
+      return make_stepper(std::move(sys), device);
+    } catch (const std::runtime_error& e) {
+      throw InputError("--device " + std::string(to_string(device)), e.what());
+    }
+  };
 }
 
 std::string device_description(const Stepper& s) {

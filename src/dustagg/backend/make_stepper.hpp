@@ -24,6 +24,10 @@ bool build_has_cuda();
 // one-line reason where the build has no CUDA backend or no GPU can be used.
 std::unique_ptr<Stepper> make_stepper(System&& sys, Device device);
 
+// make_stepper(·, device) for a driver (engine/stepper.hpp), its std::runtime_error turned into
+// the one-line InputError of the `--device` option.
+StepperFactory stepper_factory(Device device);
+
 // What runs a stepper's steps, for the outputs: "CPU (OpenMP)" or the GPU's name.
 std::string device_description(const Stepper& s);
 

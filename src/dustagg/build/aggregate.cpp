@@ -18,7 +18,7 @@ System make_system(Aggregate agg, const ContactParams& params, double dt) {
 
 void sort_for_locality(Aggregate& agg, double r1) { sort_spatially(agg.particles, agg.contacts, 2 * r1); }
 
-Aggregate extract_aggregate(const System& sys) {
+Aggregate extract_aggregate(const Stepper& sys) {
   Aggregate a;
   a.particles = sys.particles();
   a.contacts = sys.contacts();

@@ -20,8 +20,8 @@ struct Aggregate {
 
 // Moves the aggregate into a fresh System (contacts kept with their state) and evaluates forces.
 System make_system(Aggregate agg, const ContactParams& params, double dt);
-// Copies a System's current state back out (for writing).
-Aggregate extract_aggregate(const System& sys);
+// Copies any stepper's current state back out (for writing).
+Aggregate extract_aggregate(const Stepper& sys);
 
 Vec3 center_of_mass(const Particles& p);
 // Rigid rotation about the centre of mass by a rotation vector: positions, velocities, spins and

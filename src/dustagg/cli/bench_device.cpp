@@ -27,18 +27,12 @@ nlohmann::json run_stepper_bench(std::size_t monomers_per_body, long steps, bool
   System sys = make_system(std::move(agg), ContactParams::from(c), 0.1);
   const EnergyBooks e0 = sys.energy();
   const std::size_t contacts0 = sys.contacts().size();
-  std::unique_ptr<Stepper> stepper;
-  try {
-    stepper = make_stepper(std::move(sys), device);
-  } catch (const std::runtime_error& e) {
-    throw InputError("--device " + std::string(to_string(device)), e.what());
-  }
+  const std::unique_ptr<Stepper> stepper = stepper_factory(device)(std::move(sys));
   const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - tb0).count();
   const auto t0 = std::chrono::steady_clock::now();
   stepper->run(steps);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // The books through the CPU code, from the stepper's state.
-  const EnergyBooks e1 = to_system(*stepper).energy();
+  const EnergyBooks e1 = energy_books(*stepper);
   return {{"code", code_json()},
           {"device", std::string(to_string(device))},
           {"backend", std::string(stepper->backend())},

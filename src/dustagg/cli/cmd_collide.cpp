@@ -65,10 +65,10 @@ void add_collide_command(CLI::App& app) {
                   "and record when each rule would have stopped")
       ->capture_default_str();
   cmd->add_option("--threads", a->threads, "OpenMP threads");
-  add_cpu_only_device_option(cmd, "collide");
+  auto device = add_device_option(cmd);
   cmd->add_flag("--force", a->force, "overwrite a finished run or a checkpoint of another run in the directory");
   cmd->add_flag("-q,--quiet", a->quiet, "no progress line");
-  cmd->callback([a] {
+  cmd->callback([a, device] {
     require_positive(a->cfg.v_imp_m_s, "--velocity");
     require_time_step(a->cfg.dt, "--dt");
     require_positive(a->cfg.end_coefficient, "--end-coefficient");
@@ -99,7 +99,7 @@ void add_collide_command(CLI::App& app) {
     }
     if (a->force) remove_checkpoint((fs::path(a->out) / "checkpoint.bin").string());
     a->cfg.progress = !a->quiet;
-    const RunStatus st = run_collision(a->cfg, in, a->out, stop_on_signals());
+    const RunStatus st = run_collision(a->cfg, in, a->out, stop_on_signals(), stepper_factory(device->device()));
     if (st == RunStatus::Interrupted) std::exit(kInterruptedExit);
     print_timing_breakdown(summary.string());
     fmt::print("{}\n", summary.string());

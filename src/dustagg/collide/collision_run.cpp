@@ -88,7 +88,7 @@ PhaseTracker tracker_from(const nlohmann::json& j) {
 }
 
 // The run's own fields and arrays beside the engine state in its checkpoint (io/checkpoint_file.hpp).
-void write_checkpoint(const std::string& path, const nlohmann::json& identity, const RunState& st, const System& sys) {
+void write_checkpoint(const std::string& path, const nlohmann::json& identity, const RunState& st, const Stepper& sys) {
   nlohmann::json j = {{"t_end", st.t_end},
                       {"t_footnote", st.t_footnote}, {"n_steps", st.n_steps},
                       {"sample_every", st.sample_every}, {"K_ini", st.K_ini},
@@ -246,15 +246,14 @@ nlohmann::json collision_identity(const CollisionConfig& cfg, const CollisionInp
 }
 
 RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, const std::string& dir,
-                        const std::atomic<bool>& stop_requested) {
+                        const std::atomic<bool>& stop_requested, const StepperFactory& backend) {
   const auto wall0 = std::chrono::steady_clock::now();
   const MaterialConstants mc = derive_constants(in.a.material);
   const nlohmann::json identity = collision_identity(cfg, in);
-  fs::create_directories(fs::path(dir) / "snapshots");
   const std::string ckpt = (fs::path(dir) / "checkpoint.bin").string();
 
   RunState st;
-  System sys;
+  System state;
   const std::size_t n1 = in.a.agg.size(), n2 = in.b.agg.size();
   double R_agg = cfg.radius_r1 > 0 ? cfg.radius_r1 * mc.r1 : 0;
   if (R_agg == 0 && in.a.properties.contains("radius_r1")) R_agg = in.a.properties["radius_r1"].get<double>() * mc.r1;
@@ -264,11 +263,11 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     R_agg += mc.r1;
   }
 
-  const bool resumed = read_checkpoint(ckpt, identity, st, sys);
+  const bool resumed = read_checkpoint(ckpt, identity, st, state);
   if (resumed) {
     if (cfg.progress)
       fmt::print(stderr, "{}\n", resuming_message("the collision", ckpt, fmt::format("t = {:.4g} us (step {})",
-                                                                                   sys.time() * mc.t_c_s * 1e6, sys.step_count())));
+                                                                                   state.time() * mc.t_c_s * 1e6, state.step_count())));
   } else {
     // Independent random orientations of the two bodies (PHYSICS.md 7, A8), from the run seed.
     Rng rng(cfg.seed);
@@ -285,7 +284,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     for (auto& w : both.particles.omega) w = {};
     ContactParams params = ContactParams::from(mc);
     params.damping = 0;  // no damping in collisions (PHYSICS.md 4)
-    sys = make_system(std::move(both), params, cfg.dt);
+    state = make_system(std::move(both), params, cfg.dt);
     SettleConfig sc;
     sc.r1 = mc.r1;
     st.rules = SettleRules(sc);
@@ -293,12 +292,17 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     st.t_footnote = st.t_end / cfg.footnote_factor;
     st.n_steps = static_cast<int64_t>(std::ceil(st.t_end / cfg.dt));
     st.sample_every = cfg.sample_every > 0 ? cfg.sample_every : std::max<int64_t>(1, st.n_steps / 2000);
-    const EnergyBooks b0 = sys.energy();
+    const EnergyBooks b0 = state.energy();
     st.K_ini = 0.25 * (2.0 * n1 * n2 / static_cast<double>(n1 + n2)) * tb.v_rel * tb.v_rel;
     st.U0 = b0.elastic.normal;
     st.E0 = b0.total();
-    st.x0 = sys.particles().x;
+    st.x0 = state.particles().x;
   }
+  // From here on the run sees its state through the backend seam only.
+  const std::unique_ptr<Stepper> stepper = backend ? backend(std::move(state)) : std::make_unique<System>(std::move(state));
+  Stepper& sys = *stepper;
+  fs::create_directories(fs::path(dir) / "snapshots");  // after the backend started: a refused --device leaves nothing
+  StepTimers driver_time;  // the driver's own share: analysis and output
   const BodyMasses bm = body_masses(sys, R_agg);
   const Aggregate initial_view = extract_aggregate(sys);
   if (!resumed) {
@@ -314,7 +318,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     mc_written = true;
   };
   auto sample = [&] {
-    ScopedTimer timer(sys.timers().analysis);
+    ScopedTimer timer(driver_time.analysis);
     const EnergySample s = sample_energetics(sys, bm);
     SeriesRow r{};
     r[T] = s.t; r[DELTA] = s.delta_agg; r[DDELTA] = s.ddelta_agg; r[KAGG] = s.K_agg; r[UN] = s.U_normal;
@@ -332,12 +336,12 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     if (fired.bounce) st.bounce_at = SettleRecord{s.t, r[FGRO], sys.step_count(), now->kind};
     if (cfg.early_end == EarlyEnd::On && (fired.stick || fired.bounce)) st.ended_early = true;
     switch (st.tracker.feed(s.t, s.delta_agg, s.ddelta_agg, s.K_agg, s.contacts_between)) {
-      case PhaseEvent::Contact: st.at_contact = sys.particle_dissipation(); st.at_mc = st.at_contact; break;
+      case PhaseEvent::Contact: st.at_contact = monomer_dissipation(sys); st.at_mc = st.at_contact; break;
       case PhaseEvent::NewMaxCompression:
-        st.at_mc = sys.particle_dissipation();
+        st.at_mc = monomer_dissipation(sys);
         mc_copy = extract_aggregate(sys); mc_copy_valid = true; mc_written = false;
         break;
-      case PhaseEvent::NewMaxPullK: st.at_K = sys.particle_dissipation(); break;
+      case PhaseEvent::NewMaxPullK: st.at_K = monomer_dissipation(sys); break;
       case PhaseEvent::Return: write_mc_snapshot(); break;
       case PhaseEvent::None: break;
     }
@@ -348,7 +352,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   const int64_t step0 = sys.step_count();
   ProgressLine line("collide");
   auto checkpoint = [&] {
-    ScopedTimer timer(sys.timers().output);
+    ScopedTimer timer(driver_time.output);
     const auto now = std::chrono::steady_clock::now();
     const double wall = st.wall_s + std::chrono::duration<double>(now - wall0).count();
     RunState copy_wall = st;
@@ -419,7 +423,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   // Final outputs.
   const Outcome out = measure_outcome(sys, n1, n2);
   if (!st.footnote_done) { st.f_gro_footnote = out.f_gro; st.n_largest_footnote = static_cast<int64_t>(out.n_largest); }
-  const std::vector<ChannelEnergy> final_dis = sys.particle_dissipation();
+  const std::vector<ChannelEnergy> final_dis = monomer_dissipation(sys);
   std::vector<ScalarArray> maps;
   const bool have_phases = st.tracker.contacted();
   if (have_phases) {
@@ -457,7 +461,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     write_text_atomically((fs::path(dir) / "monomer_dissipation.csv").string(), o.str());
   }
 
-  const EnergyBooks bend = sys.energy();
+  const EnergyBooks bend = energy_books(sys);
   const double E = mc.E_unit_J, ts = mc.t_c_s, K = st.K_ini;
   PhaseSummaryInput psi;
   psi.K_ini = K; psi.U0 = st.U0; psi.E_break = mc.E_break; psi.t_now = sys.time(); psi.E_unit_J = E; psi.t_c_s = ts;
@@ -465,7 +469,9 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   nlohmann::json hist = nlohmann::json::array();
   for (const auto& [size, count] : out.size_histogram) hist.push_back({{"monomers", size}, {"clusters", count}});
   const double wall = st.wall_s + std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-  const StepTimers& tm = sys.timers();
+  StepTimers tm = sys.step_timers();
+  tm.analysis += driver_time.analysis;
+  tm.output += driver_time.output;
   nlohmann::json cfg_json = identity;
   nlohmann::json summary = {
       {"inputs", {{"a", in.path_a}, {"b", in.path_b}, {"provenance_a", in.a.provenance}}},
@@ -508,6 +514,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
                     {"analysis", tm.analysis}, {"output", tm.output}}},
       {"team", team_json(tm.team)},
       {"resumed", resumed},
+      {"backend", std::string(sys.backend())},
   };
   write_text_atomically((fs::path(dir) / "summary.json").string(), summary.dump(2) + "\n");
   fs::remove(ckpt);

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dustagg/engine/stepper.hpp"
 #include "dustagg/io/aggregate_file.hpp"
 
 namespace dustagg {
@@ -44,7 +45,11 @@ struct CollisionInputs {
 
 // Runs (or resumes, when DIR holds a matching checkpoint) and writes DIR/summary.json etc.
 RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, const std::string& dir,
-                        const std::atomic<bool>& stop_requested);
+                        const std::atomic<bool>& stop_requested, const StepperFactory& backend = {});
+// `backend`: what steps the collision (engine/stepper.hpp); the driver measures, samples and
+// checkpoints the run through the Stepper views only, so any backend runs it and a checkpoint
+// written on one continues on another. `collide --device gpu` passes the CUDA backend, the tests
+// the reference stepper.
 
 // The identity of a run: what must match for a checkpoint or an existing directory to be reused.
 nlohmann::json collision_identity(const CollisionConfig& cfg, const CollisionInputs& in);

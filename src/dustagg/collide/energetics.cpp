@@ -6,7 +6,7 @@
 
 namespace dustagg {
 
-BodyMasses body_masses(const System& sys, double R_agg) {
+BodyMasses body_masses(const Stepper& sys, double R_agg) {
   BodyMasses bm;
   bm.R_agg = R_agg;
   for (uint8_t b : sys.particles().body) (b == 1 ? bm.m1 : bm.m2) += 1;
@@ -20,7 +20,7 @@ struct BodySums {
 };
 }  // namespace
 
-EnergySample sample_energetics(const System& sys, const BodyMasses& bm) {
+EnergySample sample_energetics(const Stepper& sys, const BodyMasses& bm) {
   const Particles& p = sys.particles();
   EnergySample s;
   s.t = sys.time();
@@ -36,7 +36,7 @@ EnergySample sample_energetics(const System& sys, const BodyMasses& bm) {
   s.ddelta_agg = -(dx > 0 ? 1.0 : -1.0) * dvx;
   const double mu = bm.m1 * bm.m2 / (bm.m1 + bm.m2);
   s.K_agg = 0.5 * mu * s.ddelta_agg * s.ddelta_agg;
-  s.books = sys.energy();
+  s.books = energy_books(sys);
   s.U_normal = s.books.elastic.normal;
   const ContactTable& c = sys.contacts();
   s.contacts = static_cast<int64_t>(c.size());

@@ -3,7 +3,8 @@
 // elastic energy, dissipation per channel, inter-body contacts. Code units.
 #include <cstdint>
 
-#include "dustagg/engine/system.hpp"
+#include "dustagg/engine/energy_books.hpp"
+#include "dustagg/engine/stepper.hpp"
 
 namespace dustagg {
 
@@ -20,7 +21,7 @@ struct BodyMasses {
   double R_agg = 0;       // nominal radius used in delta_agg (A27)
 };
 
-BodyMasses body_masses(const System& sys, double R_agg);
-EnergySample sample_energetics(const System& sys, const BodyMasses& bm);
+BodyMasses body_masses(const Stepper& sys, double R_agg);
+EnergySample sample_energetics(const Stepper& sys, const BodyMasses& bm);
 
 }  // namespace dustagg

@@ -7,7 +7,7 @@
 
 namespace dustagg {
 
-Outcome measure_outcome(const System& sys, std::size_t n_body1, std::size_t n_body2) {
+Outcome measure_outcome(const Stepper& sys, std::size_t n_body1, std::size_t n_body2) {
   Outcome o;
   const std::size_t n = sys.particles().size();
   const auto label = component_labels(n, sys.contacts(), &o.n_clusters);

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "dustagg/engine/system.hpp"
+#include "dustagg/engine/stepper.hpp"
 
 namespace dustagg {
 
@@ -16,6 +16,6 @@ struct Outcome {
   std::vector<std::pair<std::size_t, std::size_t>> size_histogram;  // (cluster size, how many), ascending
 };
 
-Outcome measure_outcome(const System& sys, std::size_t n_body1, std::size_t n_body2);
+Outcome measure_outcome(const Stepper& sys, std::size_t n_body1, std::size_t n_body2);
 
 }  // namespace dustagg

@@ -3,40 +3,45 @@
 #include "dustagg/engine/system.hpp"
 
 #include "dustagg/engine/deterministic_sum.hpp"
+#include "dustagg/engine/energy_books.hpp"
 
 namespace dustagg {
 
-EnergyBooks System::energy() const {
+EnergyBooks energy_books(const Stepper& s) {
   EnergyBooks b;
-  const Particles& p = particles_;
+  const Particles& p = s.particles();
+  const ContactTable& contacts = s.contacts();
+  const ContactParams& params = s.params();
+  const Box& box = s.box();
   struct Pair2 {
     double a = 0, b = 0;
     Pair2& operator+=(const Pair2& o) { a += o.a; b += o.b; return *this; }
   };
   const Pair2 k = deterministic_sum<Pair2>(p.size(), [&](std::size_t i) {
-    return Pair2{0.5 * norm2(p.v[i]), 0.5 * params_.I1 * norm2(p.omega[i])};
+    return Pair2{0.5 * norm2(p.v[i]), 0.5 * params.I1 * norm2(p.omega[i])};
   });
   b.kinetic_translation = k.a;
   b.kinetic_rotation = k.b;
-  b.elastic = deterministic_sum<ChannelEnergy>(contacts_.size(), [&](std::size_t c) {
-    const auto [i, j] = contacts_.pair[c];
-    const ContactGeometry g = contact_geometry(box_.minimum_image(p.x[i], p.x[j]), params_.r1);
-    return contact_energy(params_, contacts_.state[c], g);
+  b.elastic = deterministic_sum<ChannelEnergy>(contacts.size(), [&](std::size_t c) {
+    const auto [i, j] = contacts.pair[c];
+    const ContactGeometry g = contact_geometry(box.minimum_image(p.x[i], p.x[j]), params.r1);
+    return contact_energy(params, contacts.state[c], g);
   });
-  b.dissipated = broken_dissipated_;
-  b.dissipated += deterministic_sum<ChannelEnergy>(contacts_.size(), [&](std::size_t c) { return contacts_.dissipated[c]; });
-  b.created = created_;
+  b.dissipated = s.broken_books();
+  b.dissipated += deterministic_sum<ChannelEnergy>(contacts.size(), [&](std::size_t c) { return contacts.dissipated[c]; });
+  b.created = s.created_energy();
   return b;
 }
 
-std::vector<ChannelEnergy> System::particle_dissipation() const {
-  std::vector<ChannelEnergy> out = particle_books_;
-  out.resize(particles_.size());
+std::vector<ChannelEnergy> monomer_dissipation(const Stepper& s) {
+  const ContactTable& contacts = s.contacts();
+  std::vector<ChannelEnergy> out = s.particle_books();
+  out.resize(s.particles().size());
   // Serial over contacts in table order: deterministic, and only called for analyses.
-  for (std::size_t c = 0; c < contacts_.size(); ++c) {
-    const ChannelEnergy half = contacts_.dissipated[c].scaled(0.5);
-    out[contacts_.pair[c][0]] += half;
-    out[contacts_.pair[c][1]] += half;
+  for (std::size_t c = 0; c < contacts.size(); ++c) {
+    const ChannelEnergy half = contacts.dissipated[c].scaled(0.5);
+    out[contacts.pair[c][0]] += half;
+    out[contacts.pair[c][1]] += half;
   }
   return out;
 }

@@ -5,12 +5,15 @@
 // advances it by whole steps of PHYSICS.md 3.1. Every stepper is checked in the tests against
 // the reference stepper (engine/reference_stepper.hpp): the same state in, the same bits out.
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string_view>
 #include <vector>
 
 #include "dustagg/engine/box.hpp"
 #include "dustagg/engine/contact_table.hpp"
 #include "dustagg/engine/particles.hpp"
+#include "dustagg/engine/timers.hpp"
 #include "dustagg/physics/contact_law.hpp"
 
 namespace dustagg {
@@ -41,6 +44,14 @@ class Stepper {
   virtual const ChannelEnergy& broken_books() const = 0;
   virtual double created_energy() const = 0;
   virtual const std::vector<ChannelEnergy>& particle_books() const = 0;
+  // Where its steps' time went, for the backends that measure it (the others: zeros).
+  virtual StepTimers step_timers() const { return {}; }
 };
+
+class System;
+
+// How a driver is handed its backend: the stepper for a state built (or resumed) as a CPU System.
+// Empty: the CPU engine itself (the System, moved).
+using StepperFactory = std::function<std::unique_ptr<Stepper>(System&&)>;
 
 }  // namespace dustagg

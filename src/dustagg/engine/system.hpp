@@ -7,6 +7,7 @@
 #include "dustagg/engine/box.hpp"
 #include "dustagg/engine/deterministic_sum.hpp"
 #include "dustagg/engine/contact_table.hpp"
+#include "dustagg/engine/energy_books.hpp"
 #include "dustagg/engine/neighbor_list.hpp"
 #include "dustagg/engine/particles.hpp"
 #include "dustagg/engine/stepper.hpp"
@@ -15,16 +16,6 @@
 #include "dustagg/physics/contact_law.hpp"
 
 namespace dustagg {
-
-// Energy books of PHYSICS.md 2.9, code units (F_c delta_c).
-struct EnergyBooks {
-  double kinetic_translation = 0, kinetic_rotation = 0;
-  ChannelEnergy elastic;     // stored in live contacts (damp unused)
-  ChannelEnergy dissipated;  // cumulative, per channel
-  double created = 0;        // E_create diagnostic: -U_n(delta_new) summed over created contacts
-  double kinetic() const { return kinetic_translation + kinetic_rotation; }
-  double total() const { return kinetic() + elastic.total() + dissipated.total(); }
-};
 
 // The CPU engine (backend "cpu"): the step of PHYSICS.md 3.1 on a team of OpenMP threads,
 // vectorised over blocks of contacts; bit for bit the reference stepper's results for any team.
@@ -47,6 +38,7 @@ class System final : public Stepper {
   double time() const override { return time_; }
   int64_t step_count() const override { return step_; }
   const StepTimers& timers() const { return timers_; }
+  StepTimers step_timers() const override { return timers_; }
   StepTimers& timers() { return timers_; }
   const NeighborList& neighbors() const { return neighbors_; }
   // How run() sizes its team between steps on shared cores (engine/team_governor.hpp); tests
@@ -74,7 +66,7 @@ class System final : public Stepper {
   void run(int64_t nsteps) override;
   std::string_view backend() const override { return "cpu"; }
 
-  EnergyBooks energy() const;
+  EnergyBooks energy() const { return energy_books(*this); }
   // Books of contacts already broken (their energies live on here) and of creation.
   const ChannelEnergy& broken_books() const override { return broken_dissipated_; }
   double created_energy() const override { return created_; }
@@ -82,7 +74,7 @@ class System final : public Stepper {
   // the live contacts' books this gives each monomer's cumulative dissipation (PHYSICS.md 2.9).
   const std::vector<ChannelEnergy>& particle_books() const override { return particle_books_; }
   std::vector<ChannelEnergy>& particle_books() { return particle_books_; }
-  std::vector<ChannelEnergy> particle_dissipation() const;
+  std::vector<ChannelEnergy> particle_dissipation() const { return monomer_dissipation(*this); }
   Vec3 total_momentum() const;
   Vec3 total_angular_momentum() const;
   // Virial pressure (PHYSICS.md 6.4) for a periodic cell; code units F_c / delta_c^2.

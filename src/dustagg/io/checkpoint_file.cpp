@@ -53,7 +53,7 @@ void channel_fields(C& c, F&& f) {
   f("normal", c.normal); f("slide", c.slide); f("roll", c.roll); f("twist", c.twist); f("damp", c.damp);
 }
 
-nlohmann::json engine_json(const System& sys) {
+nlohmann::json engine_json(const Stepper& sys) {
   nlohmann::json params, broken;
   params_fields(sys.params(), [&](const char* k, double v) { params[k] = real(v); });
   params["slip_books_work"] = sys.params().slip_books_work;
@@ -102,10 +102,10 @@ Checkpoint read_one(const RecordReader& r, const std::string& driver, const std:
 }
 
 nlohmann::json checkpoint_header(const std::string& driver, const nlohmann::json& identity, const nlohmann::json& run,
-                                 const System& sys) {
+                                 const Stepper& sys) {
   return {{"driver", driver}, {"identity", identity}, {"run", run}, {"engine", engine_json(sys)}, {"code", code_json()}};
 }
-std::vector<ArrayOut> checkpoint_arrays(const System& sys, const std::vector<ArrayOut>& extra) {
+std::vector<ArrayOut> checkpoint_arrays(const Stepper& sys, const std::vector<ArrayOut>& extra) {
   auto arrays = particle_contact_arrays(sys.particles(), sys.contacts());
   arrays.push_back({"particle_books", "<f8", sys.particle_books().size(), 5, sys.particle_books().data()});
   arrays.insert(arrays.end(), extra.begin(), extra.end());
@@ -115,14 +115,14 @@ std::vector<ArrayOut> checkpoint_arrays(const System& sys, const std::vector<Arr
 }  // namespace
 
 void write_checkpoint(const std::string& path, const std::string& driver, const nlohmann::json& identity,
-                      const nlohmann::json& run, const System& sys, const std::vector<ArrayOut>& extra) {
+                      const nlohmann::json& run, const Stepper& sys, const std::vector<ArrayOut>& extra) {
   std::error_code ec;
   if (fs::exists(path, ec)) fs::rename(path, path + ".prev", ec);
   write_record(path, kCheckpointRecord, checkpoint_header(driver, identity, run, sys), checkpoint_arrays(sys, extra));
 }
 
 Checkpoint checkpoint_in_memory(const std::string& path, const std::string& driver, const nlohmann::json& identity,
-                                const nlohmann::json& run, const System& sys, const std::vector<ArrayOut>& extra,
+                                const nlohmann::json& run, const Stepper& sys, const std::vector<ArrayOut>& extra,
                                 const std::function<void(const RecordReader&)>& read_extra) {
   nlohmann::json unused;
   return read_one(RecordReader(path, kCheckpointRecord,

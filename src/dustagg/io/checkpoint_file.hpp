@@ -29,7 +29,7 @@ struct Checkpoint {
 // Writes PATH atomically; the checkpoint that was there becomes PATH.prev. `extra` are the
 // driver's arrays (names other than the engine's).
 void write_checkpoint(const std::string& path, const std::string& driver, const nlohmann::json& identity,
-                      const nlohmann::json& run, const System& sys, const std::vector<ArrayOut>& extra = {});
+                      const nlohmann::json& run, const Stepper& sys, const std::vector<ArrayOut>& extra = {});
 
 // The checkpoint to resume at PATH (or, when PATH is damaged, PATH.prev) for this driver and
 // identity: nullopt when there is none to use. A checkpoint of another run is an InputError (the
@@ -44,7 +44,7 @@ std::optional<Checkpoint> find_checkpoint(const std::string& path, const std::st
 // (io/legacy_checkpoint.hpp) is brought to today's and checked. `read_extra` reads the driver's
 // arrays from the record, as find_checkpoint's `extra` does.
 Checkpoint checkpoint_in_memory(const std::string& path, const std::string& driver, const nlohmann::json& identity,
-                                const nlohmann::json& run, const System& sys, const std::vector<ArrayOut>& extra,
+                                const nlohmann::json& run, const Stepper& sys, const std::vector<ArrayOut>& extra,
                                 const std::function<void(const RecordReader&)>& read_extra = {});
 
 // Removes PATH and PATH.prev (at the end of a finished run).
