@@ -16,6 +16,9 @@
 #include "dustagg/build/cpe.hpp"
 #include "dustagg/collide/collision_run.hpp"
 #include "dustagg/engine/reference_stepper.hpp"
+#include "../physics/old_checkpoint_writer.hpp"
+#include "dustagg/io/checkpoint_file.hpp"
+#include "dustagg/io/input_error.hpp"
 #include "stopping_stepper.hpp"
 
 namespace fs = std::filesystem;
@@ -244,6 +247,73 @@ TEST(Collide, EveryBackendGivesTheSameRunAndResumesOnAnother) {
   EXPECT_TRUE(resumed["resumed"].get<bool>());
   EXPECT_EQ(physics_of(resumed), physics_of(sc));
   EXPECT_EQ(file_text(cut / "timeseries.csv"), file_text(cpu / "timeseries.csv"));
+}
+
+std::vector<std::string> lines_of(const fs::path& p) {
+  std::vector<std::string> out;
+  std::ifstream in(p);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+// A collision interrupted under the previous version (d9820ef: checkpoints as memory images, no
+// f_gro column, stop_when_separated instead of early ends) continues under this one (issue 17):
+// the checkpoint of a run cut half-way is rewritten as d9820ef wrote it, and the resumed run
+// gives the uninterrupted run's summary; its series equals the uninterrupted one except the
+// f_gro of the samples before the cut, which the old file cannot hold (NaN). A run with early
+// ends does not take it for its own.
+TEST(Collide, RunInterruptedUnderThePreviousVersionContinues) {
+  const std::string path = make_sphere_file("s6old.agg", 6, 0.5, 12);
+  const CollisionConfig cfg = short_config(3.0);
+  std::atomic<bool> go{false};
+  const fs::path whole = fresh_dir("old-whole");
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), whole.string(), go), RunStatus::Finished);
+
+  const fs::path cut = fresh_dir("old-cut");
+  std::atomic<bool> stop{false};
+  const auto cpu = [](System&& s) -> std::unique_ptr<Stepper> { return std::make_unique<System>(std::move(s)); };
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), cut.string(), stop, tsupport::stopping_after(cpu, &stop, 1500)),
+            RunStatus::Interrupted);
+  const std::string ckpt = (cut / "checkpoint.bin").string();
+  const nlohmann::json identity = collision_identity(cfg, inputs_for(path));
+  tsupport::OldRun old;
+  auto ck = find_checkpoint(ckpt, "collide", identity, [&](const RecordReader& r) {
+    const std::size_t n = r.rows("x");
+    r.read("x0", "<f8", n, 3, old.x0);
+    r.read("at_contact", "<f8", r.rows("at_contact") ? n : 0, 5, old.at_contact);
+    r.read("at_mc", "<f8", r.rows("at_mc") ? n : 0, 5, old.at_mc);
+    r.read("at_K", "<f8", r.rows("at_K") ? n : 0, 5, old.at_K);
+  });
+  ASSERT_TRUE(ck.has_value());
+  ASSERT_FALSE(old.at_contact.empty()) << "cut before the contact: make the run cut later";
+  old.header = ck->run;
+  for (const char* k : {"rules", "stick_at", "bounce_at"}) old.header.erase(k);
+  nlohmann::json old_identity = identity;
+  old_identity.erase("early_end");
+  old_identity["stop_when_separated"] = false;
+  old.header["identity"] = old_identity;
+  old.header["t_last_between"] = -1.0;
+  const std::size_t samples_before = old.header["rows"].size();
+  for (auto& row : old.header["rows"]) row.erase(row.size() - 1);  // no f_gro column then
+  remove_checkpoint(ckpt);
+  std::ofstream(ckpt, std::ios::binary) << tsupport::old_checkpoint(ck->sys, old);
+
+  CollisionConfig with_early_ends = cfg;
+  with_early_ends.early_end = EarlyEnd::Shadow;
+  EXPECT_THROW(run_collision(with_early_ends, inputs_for(path), cut.string(), go), InputError);
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), cut.string(), go), RunStatus::Finished);
+  const auto resumed = read_json(cut / "summary.json");
+  EXPECT_TRUE(resumed["resumed"].get<bool>());
+  EXPECT_EQ(physics_of(resumed), physics_of(read_json(whole / "summary.json")));
+  EXPECT_FALSE(fs::exists(ckpt));
+  const auto a = lines_of(whole / "timeseries.csv"), b = lines_of(cut / "timeseries.csv");
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_GT(samples_before, 10u);
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (k == 0 || k > samples_before) { EXPECT_EQ(a[k], b[k]) << "line " << k; continue; }
+    EXPECT_EQ(a[k].substr(0, a[k].rfind(',')), b[k].substr(0, b[k].rfind(','))) << "line " << k;
+    EXPECT_EQ(b[k].substr(b[k].rfind(',') + 1), "nan") << "line " << k;
+  }
 }
 
 TEST(Collide, CheckpointOfAnotherRunIsRefused) {

@@ -16,59 +16,15 @@
 
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/legacy_checkpoint.hpp"
+#include "old_checkpoint_writer.hpp"
 #include "bitwise.hpp"
 #include "helpers.hpp"
 
 namespace {
 
 using namespace dustagg;
-
-// d9820ef's engine/checkpoint.cpp write_state, as it was (version 2; version 1 also stored the
-// contacts' loads before the monomers' books).
-template <class T>
-void put(std::ostream& o, const T& v) { o.write(reinterpret_cast<const char*>(&v), sizeof(T)); }
-template <class T>
-void put_vec(std::ostream& o, const std::vector<T>& v) {
-  put<uint64_t>(o, v.size());
-  o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
-}
-void old_write_state(std::ostream& out, const System& sys, uint32_t version) {
-  const char magic[8] = {'D', 'U', 'S', 'T', 'S', 'T', 'A', 'T'};
-  out.write(magic, sizeof magic);
-  put(out, version);
-  put(out, sys.params());
-  put(out, sys.dt());
-  put(out, sys.box());
-  put(out, sys.time());
-  put(out, sys.step_count());
-  put(out, sys.broken_books());
-  put(out, sys.created_energy());
-  const Particles& p = sys.particles();
-  put_vec(out, p.x); put_vec(out, p.v); put_vec(out, p.omega); put_vec(out, p.force); put_vec(out, p.torque);
-  put_vec(out, p.id); put_vec(out, p.body);
-  const ContactTable& c = sys.contacts();
-  put_vec(out, c.pair); put_vec(out, c.state); put_vec(out, c.shift); put_vec(out, c.dissipated);
-  if (version == 1) put_vec(out, std::vector<ContactLoad>(c.size()));
-  put_vec(out, sys.particle_books());
-}
-
-struct OldRun {
-  nlohmann::json header;
-  std::vector<Vec3> x0;
-  std::vector<ChannelEnergy> at_contact, at_mc, at_K;
-};
-
-// d9820ef's collide/collision_run.cpp write_checkpoint: magic, header length and JSON, state, arrays.
-std::string old_checkpoint(const System& sys, const OldRun& r, uint32_t version = 2) {
-  std::ostringstream o;
-  o << "DUSTAGG-COLLISION-CHECKPOINT-1\n";
-  const std::string h = r.header.dump();
-  put<uint64_t>(o, h.size());
-  o << h;
-  old_write_state(o, sys, version);
-  put_vec(o, r.x0); put_vec(o, r.at_contact); put_vec(o, r.at_mc); put_vec(o, r.at_K);
-  return o.str();
-}
+using tsupport::OldRun;
+using tsupport::old_checkpoint;
 
 std::string temp_path(const char* name) {
   const auto dir = std::filesystem::temp_directory_path() / ("dustagg-legacy-" + std::to_string(::getpid()));
@@ -172,8 +128,9 @@ TEST(LegacyCheckpoint, DamagedOldCheckpointsAreRefused) {
 }
 
 TEST(LegacyCheckpoint, FindCheckpointLeavesAnOldOneAlone) {
-  // collide does not resume an old checkpoint yet (docs/reliability.md): it is refused, not taken
-  // for damage and overwritten by a run that starts over.
+  // The checkpoint reader of compress and relax (which never wrote this layout; collide reads it
+  // before it gets here, collide/collision_run.cpp): refused, not taken for damage and
+  // overwritten by a run that starts over.
   tsupport::ScopedThreads one(1);
   System sys = tsupport::bcca_collision(6, 5.0, 0.1);
   const std::string path = temp_path("checkpoint.bin");
