@@ -8,20 +8,20 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <limits>
 #include <sstream>
 
 #include "dustagg/build/random.hpp"
 #include "dustagg/collide/energetics.hpp"
 #include "dustagg/collide/outcome.hpp"
 #include "dustagg/collide/phases.hpp"
+#include "dustagg/collide/run_checkpoint.hpp"
+#include "dustagg/collide/run_outputs.hpp"
 #include "dustagg/collide/run_summary.hpp"
 #include "dustagg/collide/settle_rules.hpp"
 #include "dustagg/collide/two_body.hpp"
 #include "dustagg/io/atomic_file.hpp"
 #include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
-#include "dustagg/io/legacy_checkpoint.hpp"
 #include "dustagg/io/manifest.hpp"
 #include "dustagg/io/progress_line.hpp"
 #include "dustagg/io/team_record.hpp"
@@ -33,43 +33,10 @@ namespace dustagg {
 
 namespace {
 
-
-// Time-series columns, code units in memory; converted to SI when written.
+// Series columns (collide/run_summary.hpp), code units in memory; converted to SI when written.
 using namespace col;
 
-// What a settle rule concluded where it fired: the outcome measured at that sample.
-struct SettleRecord {
-  double t = 0, f_gro = 0;
-  int64_t step = 0;
-  std::string outcome;
-};
-nlohmann::json record_json(const std::optional<SettleRecord>& r) {
-  if (!r) return nullptr;
-  return {r->t, r->f_gro, r->step, r->outcome};
-}
-std::optional<SettleRecord> record_from(const nlohmann::json& j) {
-  if (j.is_null()) return std::nullopt;
-  return SettleRecord{j[0].get<double>(), j[1].get<double>(), j[2].get<int64_t>(), j[3].get<std::string>()};
-}
-
-struct RunState {
-  double t_end = 0, t_footnote = 0;
-  int64_t n_steps = 0, sample_every = 1;
-  double K_ini = 0, U0 = 0, E0 = 0;
-  std::vector<SeriesRow> rows;
-  PhaseTracker tracker;
-  bool footnote_done = false;
-  double f_gro_footnote = 0;
-  int64_t n_largest_footnote = 0;
-  SettleRules rules;
-  std::optional<SettleRecord> stick_at, bounce_at;  // where each rule fired, if it did
-  bool ended_early = false;
-  std::vector<PvdEntry> snapshots;
-  double wall_s = 0;
-  std::vector<Vec3> x0;
-  std::vector<ChannelEnergy> at_contact, at_mc, at_K;
-};
-
+// FNV-1a of an input file: the inputs' part of a run's identity.
 uint64_t file_hash(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   uint64_t h = 1469598103934665603ull;
@@ -80,198 +47,9 @@ uint64_t file_hash(const std::string& path) {
   return h;
 }
 
-nlohmann::json tracker_json(const PhaseTracker& p) {
-  return {p.t_contact_, p.t_mc_, p.t_K_, p.t_ret_, p.delta_max_, p.K_max_};
-}
-PhaseTracker tracker_from(const nlohmann::json& j) {
-  PhaseTracker p;
-  p.t_contact_ = j[0]; p.t_mc_ = j[1]; p.t_K_ = j[2]; p.t_ret_ = j[3]; p.delta_max_ = j[4]; p.K_max_ = j[5];
-  return p;
-}
-
-// The run's own fields and arrays beside the engine state in its checkpoint (io/checkpoint_file.hpp).
-void write_checkpoint(const std::string& path, const nlohmann::json& identity, const RunState& st, const Stepper& sys) {
-  nlohmann::json j = {{"t_end", st.t_end},
-                      {"t_footnote", st.t_footnote}, {"n_steps", st.n_steps},
-                      {"sample_every", st.sample_every}, {"K_ini", st.K_ini},
-                      {"U0", st.U0},                {"E0", st.E0},
-                      {"rows", st.rows},            {"tracker", tracker_json(st.tracker)},
-                      {"footnote_done", st.footnote_done}, {"f_gro_footnote", st.f_gro_footnote},
-                      {"n_largest_footnote", st.n_largest_footnote}, {"rules", st.rules.state()},
-                      {"stick_at", record_json(st.stick_at)}, {"bounce_at", record_json(st.bounce_at)},
-                      {"wall_s", st.wall_s}};
-  nlohmann::json snaps = nlohmann::json::array();
-  for (const auto& e : st.snapshots) snaps.push_back({e.time_s, e.file});
-  j["snapshots"] = snaps;
-  dustagg::write_checkpoint(path, "collide", identity, j, sys,
-                            {{"x0", "<f8", st.x0.size(), 3, st.x0.data()},
-                             {"at_contact", "<f8", st.at_contact.size(), 5, st.at_contact.data()},
-                             {"at_mc", "<f8", st.at_mc.size(), 5, st.at_mc.data()},
-                             {"at_K", "<f8", st.at_K.size(), 5, st.at_K.data()}});
-}
-
-// The driver's arrays of a checkpoint record (today's, or an old one brought to today's layout).
-void read_run_arrays(const RecordReader& r, RunState& st) {
-  const std::size_t n = r.header()["engine"]["monomers"].get<std::size_t>();
-  r.read("x0", "<f8", n, 3, st.x0);
-  for (auto [name, v] : {std::pair{"at_contact", &st.at_contact}, {"at_mc", &st.at_mc}, {"at_K", &st.at_K}})
-    r.read(name, "<f8", r.rows(name) == 0 ? 0 : n, 5, *v);  // empty until the phase is reached
-}
-
-// A collision checkpoint of dustagg before named fields (d9820ef or earlier, io/legacy_checkpoint):
-// the same run when its identity, with `stop_when_separated: false` read as today's `early_end:
-// "off"`, is this run's (the engine's bits have not changed since, so it continues bit for bit).
-// Its series rows lack f_gro, which needs the cluster analysis of states that are gone: NaN for
-// those samples. The settle rules start from their initial state (they decide nothing with
-// early ends off); `t_last_between` is no longer used. docs/reliability.md.
-void read_legacy_checkpoint(const std::string& path, const nlohmann::json& identity, RunState& st, System& sys) {
-  Checkpoint ck = read_legacy_collision_checkpoint(path, [&](const RecordReader& r) { read_run_arrays(r, st); });
-  nlohmann::json as_today = ck.identity;
-  const bool ran_to_t_end = as_today.value("stop_when_separated", true) == false;
-  as_today.erase("stop_when_separated");
-  as_today["early_end"] = to_string(EarlyEnd::Off);
-  if (!ran_to_t_end || as_today != identity)
-    throw InputError(path, "is a collision checkpoint of dustagg before named fields (d9820ef or earlier) of a different "
-                           "run (other inputs or options; such a run continues only with --early-end off); use --force "
-                           "to start over");
-  try {
-    const auto& j = ck.run;
-    st.t_end = j.at("t_end"); st.t_footnote = j.at("t_footnote"); st.n_steps = j.at("n_steps");
-    st.sample_every = j.at("sample_every"); st.K_ini = j.at("K_ini"); st.U0 = j.at("U0"); st.E0 = j.at("E0");
-    for (const auto& old_row : j.at("rows")) {
-      SeriesRow r;
-      if (old_row.size() != col::FGRO) throw InputError(path, fmt::format("a series row has {} columns, not {}", old_row.size(), +col::FGRO));
-      for (std::size_t k = 0; k < col::FGRO; ++k) r[k] = old_row[k].get<double>();
-      r[col::FGRO] = std::numeric_limits<double>::quiet_NaN();
-      st.rows.push_back(r);
-    }
-    st.tracker = tracker_from(j.at("tracker"));
-    st.footnote_done = j.at("footnote_done"); st.f_gro_footnote = j.at("f_gro_footnote");
-    st.n_largest_footnote = j.at("n_largest_footnote");
-    st.wall_s = j.at("wall_s");
-    for (const auto& e : j.at("snapshots")) st.snapshots.push_back({e[0].get<double>(), e[1].get<std::string>()});
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path, std::string("old-format collision checkpoint: run fields: ") + e.what());
-  }
-  if (st.sample_every < 1 || st.n_steps < ck.sys.step_count() || st.x0.size() != ck.sys.particles().size())
-    throw InputError(path, "old-format collision checkpoint: run fields do not fit its engine state");
-  sys = std::move(ck.sys);
-  fmt::print(stderr, "dustagg: warning: {}: a checkpoint of dustagg before named fields; continuing it (f_gro of the {} "
-                     "samples before it is unknown: NaN in timeseries.csv)\n", path, st.rows.size());
-}
-
-bool read_checkpoint(const std::string& path, const nlohmann::json& identity, RunState& st, System& sys) {
-  if (is_legacy_collision_checkpoint(path)) {
-    read_legacy_checkpoint(path, identity, st, sys);
-    return true;
-  }
-  const auto ck = find_checkpoint(path, "collide", identity, [&](const RecordReader& r) {
-    read_run_arrays(r, st);
-    try {
-      const auto& j = r.header()["run"];
-      st.t_end = j.at("t_end"); st.t_footnote = j.at("t_footnote"); st.n_steps = j.at("n_steps");
-      st.sample_every = j.at("sample_every"); st.K_ini = j.at("K_ini"); st.U0 = j.at("U0"); st.E0 = j.at("E0");
-      st.rows = j.at("rows").get<std::vector<SeriesRow>>();
-      st.tracker = tracker_from(j.at("tracker"));
-      st.footnote_done = j.at("footnote_done"); st.f_gro_footnote = j.at("f_gro_footnote");
-      st.n_largest_footnote = j.at("n_largest_footnote");
-      st.rules.restore(j.at("rules"));
-      st.stick_at = record_from(j.at("stick_at")); st.bounce_at = record_from(j.at("bounce_at"));
-      st.wall_s = j.at("wall_s");
-      for (const auto& e : j.at("snapshots")) st.snapshots.push_back({e[0].get<double>(), e[1].get<std::string>()});
-    } catch (const nlohmann::json::exception& e) {
-      r.fail(std::string("run fields: ") + e.what());
-    }
-  });
-  if (!ck) return false;
-  sys = std::move(ck->sys);
-  return true;
-}
-
-std::vector<ChannelEnergy> difference(const std::vector<ChannelEnergy>& a, const std::vector<ChannelEnergy>& b) {
-  std::vector<ChannelEnergy> d(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    d[i] = a[i];
-    if (i < b.size()) d[i] += b[i].scaled(-1.0);
-  }
-  return d;
-}
-
-// Per-monomer arrays of a phase map: the three friction channels and the dominant one (1 slide,
-// 2 roll, 3 twist; 0 where nothing was dissipated).
-void add_phase_arrays(std::vector<ScalarArray>& out, const std::string& phase, const std::vector<ChannelEnergy>& d,
-                      double unit) {
-  ScalarArray s{"dis_" + phase + "_slide_J", {}}, r{"dis_" + phase + "_roll_J", {}}, t{"dis_" + phase + "_twist_J", {}},
-      n{"dis_" + phase + "_normal_J", {}}, dom{"dominant_" + phase, {}};
-  for (const ChannelEnergy& e : d) {
-    s.values.push_back(e.slide * unit); r.values.push_back(e.roll * unit); t.values.push_back(e.twist * unit);
-    n.values.push_back(e.normal * unit);
-    int k = 0;
-    double best = 0;
-    if (e.slide > best) { best = e.slide; k = 1; }
-    if (e.roll > best) { best = e.roll; k = 2; }
-    if (e.twist > best) { k = 3; }
-    dom.values.push_back(k);
-  }
-  out.push_back(n); out.push_back(s); out.push_back(r); out.push_back(t); out.push_back(dom);
-}
-
-
-void write_timeseries(const std::string& path, const RunState& st, const MaterialConstants& c) {
-  const double E = c.E_unit_J, Lm = c.delta_c_m, V = c.v_unit_m_s, ts = c.t_c_s;
-  const bool have_mc = st.tracker.contacted();
-  const double edis_mc = have_mc ? st.rows[row_at(st.rows, st.tracker.t_mc_)][EDIS] : 0;
-  std::ostringstream o;
-  o << "t_s,delta_agg_m,ddelta_agg_m_per_s,K_agg_J,Delta_U_J,E_kin_J,E_elastic_J,E_dis_J,E_dis_normal_J,E_dis_slide_J,"
-       "E_dis_roll_J,E_dis_twist_J,E_dis_pull_J,E_create_J,E_total_J,contacts,contacts_between,U_bind_J,f_gro\n";
-  for (const auto& r : st.rows) {
-    const double pull = (have_mc && r[T] >= st.tracker.t_mc_) ? (r[EDIS] - edis_mc) * E : 0.0;
-    o << fmt::format("{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{:.9e},{},{},{:.9e},{:.6g}\n",
-                     r[T] * ts, r[DELTA] * Lm, r[DDELTA] * V, r[KAGG] * E, (r[UN] - st.U0) * E, r[EKIN] * E, r[EEL] * E,
-                     r[EDIS] * E, r[EDN] * E, r[EDS] * E, r[EDR] * E, r[EDT] * E, pull, r[ECREATE] * E, r[ETOT] * E,
-                     static_cast<int64_t>(r[NC]), static_cast<int64_t>(r[NCB]), r[NCB] * c.E_break * E, r[FGRO]);
-  }
-  write_text_atomically(path, o.str());
-}
-
-// summary.json's early_end block: the rule that stopped the run (on) or would have (shadow), where
-// and with what outcome; in shadow mode also the outcome at t_end and each rule's own firing.
-nlohmann::json early_end_json(EarlyEnd mode, const RunState& st, const Outcome& at_end, int64_t steps, std::size_t n,
-                              double t_c_s) {
-  nlohmann::json j = {{"mode", to_string(mode)}, {"rule", nullptr}, {"t_stop_s", nullptr},
-                      {"outcome_at_stop", nullptr}, {"f_gro_at_stop", nullptr}};
-  if (mode == EarlyEnd::Off) return j;
-  const std::optional<SettleDecision> first = st.rules.first();
-  const std::optional<SettleRecord>& rec = !first ? std::nullopt : (first->sticks() ? st.stick_at : st.bounce_at);
-  if (rec) {
-    j["rule"] = to_string(first->rule);
-    j["t_stop_s"] = rec->t * t_c_s;
-    j["outcome_at_stop"] = rec->outcome;
-    j["f_gro_at_stop"] = rec->f_gro;
-    j["steps_at_stop"] = rec->step;
-    j["particle_steps_at_stop"] = static_cast<double>(n) * static_cast<double>(rec->step);
-  }
-  if (mode == EarlyEnd::Shadow) {
-    j["t_end_s"] = st.t_end * t_c_s;
-    j["outcome_at_t_end"] = at_end.kind;
-    j["f_gro_at_t_end"] = at_end.f_gro;
-    j["fraction_of_t_end"] = rec ? nlohmann::json(rec->t / st.t_end) : nlohmann::json(1.0);
-    j["particle_steps_at_t_end"] = static_cast<double>(n) * static_cast<double>(steps);
-    auto one = [&](const std::optional<SettleRecord>& r) {
-      if (!r) return nlohmann::json(nullptr);
-      return nlohmann::json{{"t_s", r->t * t_c_s}, {"outcome", r->outcome}, {"f_gro", r->f_gro}, {"step", r->step}};
-    };
-    j["rules"] = {{to_string(SettleRule::TurnedBackJoined), one(st.stick_at)},
-                  {to_string(SettleRule::ApartReceding), one(st.bounce_at)}};
-  }
-  return j;
-}
-
-}  // namespace
-
-namespace {
 // The modes' names, in the enum's order (the CLI's and the study file's spelling).
 constexpr std::array<const char*, 3> kEarlyEndNames{"off", "on", "shadow"};
+
 }  // namespace
 
 const char* to_string(EarlyEnd e) { return kEarlyEndNames.at(static_cast<std::size_t>(e)); }
@@ -316,7 +94,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     R_agg += mc.r1;
   }
 
-  const bool resumed = read_checkpoint(ckpt, identity, st, state);
+  const bool resumed = read_run_checkpoint(ckpt, identity, st, state);
   if (resumed) {
     if (cfg.progress)
       fmt::print(stderr, "{}\n", resuming_message("the collision", ckpt, fmt::format("t = {:.4g} us (step {})",
@@ -410,7 +188,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     const double wall = st.wall_s + std::chrono::duration<double>(now - wall0).count();
     RunState copy_wall = st;
     copy_wall.wall_s = wall;
-    write_checkpoint(ckpt, identity, copy_wall, sys);
+    write_run_checkpoint(ckpt, identity, copy_wall, sys);
     write_mc_snapshot();
     write_timeseries((fs::path(dir) / "timeseries.csv").string(), st, mc);
     t_last_ckpt = now;
@@ -495,24 +273,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   for (PvdEntry& e : local) e.file = fs::path(e.file).filename().string();
   write_pvd((fs::path(dir) / "snapshots" / "collision.pvd").string(), local);
   write_timeseries((fs::path(dir) / "timeseries.csv").string(), st, mc);
-  if (have_phases) {
-    std::ostringstream o;
-    o << "id,body,x0_m,y0_m,z0_m";
-    for (const char* ph : {"compression", "stretching"})
-      for (const char* ch : {"normal", "slide", "roll", "twist"}) o << ",dis_" << ph << "_" << ch << "_J";
-    o << "\n";
-    const auto comp = difference(st.at_mc, st.at_contact);
-    const auto str = difference(final_dis, st.at_K.empty() ? st.at_mc : st.at_K);
-    for (std::size_t i = 0; i < sys.particles().size(); ++i) {
-      const Vec3 x = st.x0[i] * mc.delta_c_m;
-      o << fmt::format("{},{},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n", sys.particles().id[i],
-                       static_cast<int>(sys.particles().body[i]), x.x, x.y, x.z, comp[i].normal * mc.E_unit_J,
-                       comp[i].slide * mc.E_unit_J, comp[i].roll * mc.E_unit_J, comp[i].twist * mc.E_unit_J,
-                       str[i].normal * mc.E_unit_J, str[i].slide * mc.E_unit_J, str[i].roll * mc.E_unit_J,
-                       str[i].twist * mc.E_unit_J);
-    }
-    write_text_atomically((fs::path(dir) / "monomer_dissipation.csv").string(), o.str());
-  }
+  if (have_phases) write_monomer_dissipation((fs::path(dir) / "monomer_dissipation.csv").string(), st, sys.particles(), final_dis, mc);
 
   const EnergyBooks bend = energy_books(sys);
   const double E = mc.E_unit_J, ts = mc.t_c_s, K = st.K_ini;
