@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace dustagg {
 
@@ -38,7 +39,74 @@ struct Grid {
     return std::clamp(c, 0, n[k] - 1);
   }
 };
+// The stable LSD radix sort of the binning on a team: digits of this many bits.
+constexpr int kRadixBits = 11;
+constexpr uint32_t kRadix = 1u << kRadixBits;
+
 }  // namespace
+
+void NeighborList::sort_by_cell_on_team(const std::vector<Vec3>& x, std::size_t ncells, int nparts) {
+  // The particles in ascending (cell, index) order, as the counting sort gives them, by a stable
+  // LSD radix sort of the cell keys: in each pass every thread counts the digits of its contiguous
+  // slice, the slices' places follow from the counts in (digit, thread) order, and every thread
+  // scatters its slice in order. The order is unique, so it does not depend on the team's size.
+  const std::size_t n = cell_.size();
+  int passes = 1;
+  while (passes * kRadixBits < 32 && (static_cast<uint64_t>(ncells - 1) >> (passes * kRadixBits)) != 0) ++passes;
+  key_a_.resize(n); key_b_.resize(n); members_.resize(n); idx_b_.resize(n); sorted_x_.resize(n);
+  cell_start_.resize(ncells + 1);
+#pragma omp parallel num_threads(nparts)
+  {
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const auto k = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t lo = n * k / threads, hi = n * (k + 1) / threads;
+#pragma omp single
+    radix_counts_.assign(threads * kRadix, 0);
+    uint32_t* key = key_a_.data();
+    uint32_t* key_out = key_b_.data();
+    int32_t* idx = members_.data();
+    int32_t* idx_out = idx_b_.data();
+    for (std::size_t i = lo; i < hi; ++i) { key[i] = cell_[i]; idx[i] = static_cast<int32_t>(i); }
+    uint32_t* mine = radix_counts_.data() + k * kRadix;
+    for (int pass = 0; pass < passes; ++pass) {
+      const int shift = pass * kRadixBits;
+      std::fill(mine, mine + kRadix, 0u);
+#pragma omp barrier
+      for (std::size_t i = lo; i < hi; ++i) ++mine[(key[i] >> shift) & (kRadix - 1)];
+#pragma omp barrier
+#pragma omp single
+      {
+        uint32_t at = 0;
+        for (uint32_t d = 0; d < kRadix; ++d)
+          for (std::size_t t = 0; t < threads; ++t) {
+            uint32_t& c = radix_counts_[t * kRadix + d];
+            const uint32_t count = c;
+            c = at;
+            at += count;
+          }
+      }
+      for (std::size_t i = lo; i < hi; ++i) {
+        const uint32_t m = mine[(key[i] >> shift) & (kRadix - 1)]++;
+        key_out[m] = key[i];
+        idx_out[m] = idx[i];
+      }
+#pragma omp barrier
+      std::swap(key, key_out);
+      std::swap(idx, idx_out);
+    }
+    // The sorted order is in key/idx (members_ itself after an even number of passes).
+    for (std::size_t m = lo; m < hi; ++m) {
+      if (idx != members_.data()) members_[m] = idx[m];
+      sorted_x_[m] = x[static_cast<std::size_t>(idx[m])];
+      // Each cell's start is the first sorted position at or above it: the cells in
+      // (key[m - 1], key[m]] start at m, those after the last key at n.
+      const std::size_t from = m == 0 ? 0 : static_cast<std::size_t>(key[m - 1]) + 1;
+      for (std::size_t c = from; c <= key[m]; ++c) cell_start_[c] = static_cast<uint32_t>(m);
+      if (m + 1 == n)
+        for (std::size_t c = static_cast<std::size_t>(key[m]) + 1; c <= ncells; ++c) cell_start_[c] = static_cast<uint32_t>(n);
+    }
+  }
+}
 
 void NeighborList::build_brute_force(const std::vector<Vec3>& x, const Box& box) {
   const std::size_t n = x.size();
@@ -61,6 +129,10 @@ void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
   valid_ = true;
   ++builds_;
 
+  int nparts = n > parallel_min_ ? std::max(1, omp_get_max_threads()) : 1;
+  if (team_limit_ > 0) nparts = std::min(nparts, team_limit_);
+  const bool bin_on_team = nparts >= kBinOnTeamMinThreads;
+
   Grid g;
   if (box.periodic) {
     // Cells never smaller than the range; and no more than ~8N of them, so that a large, nearly
@@ -71,9 +143,14 @@ void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
     for (int k = 0; k < 3; ++k) { g.n[k] = nc; g.lo[k] = 0; g.h[k] = box.L / nc; }
   } else {
     if (n < 64) { build_brute_force(x, box); return; }
-    Vec3 lo = x[0], hi = x[0];
-    for (const Vec3& p : x)
-      for (int k = 0; k < 3; ++k) { lo[k] = std::min(lo[k], p[k]); hi[k] = std::max(hi[k], p[k]); }
+    double lx = x[0].x, ly = x[0].y, lz = x[0].z, hx = lx, hy = ly, hz = lz;
+#pragma omp parallel for schedule(static) num_threads(nparts) if (bin_on_team) \
+    reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
+    for (std::size_t i = 0; i < n; ++i) {
+      lx = std::min(lx, x[i].x); ly = std::min(ly, x[i].y); lz = std::min(lz, x[i].z);
+      hx = std::max(hx, x[i].x); hy = std::max(hy, x[i].y); hz = std::max(hz, x[i].z);
+    }
+    const Vec3 lo{lx, ly, lz}, hi{hx, hy, hz};
     double h = range;
     // Far-flung fragments must not blow up the grid: grow the cells until it holds <= 8N + 64.
     while (true) {
@@ -90,34 +167,38 @@ void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
   }
 
   const std::size_t ncells = static_cast<std::size_t>(g.n[0]) * g.n[1] * g.n[2];
-  const auto serial_start = std::chrono::steady_clock::now();
-  // Counting sort of the particles by cell; positions copied in cell order for the inner loop.
+  auto cell_of = [&](const Vec3& p) {
+    return static_cast<uint32_t>((static_cast<std::size_t>(g.cell_of(p, 2)) * g.n[1] + g.cell_of(p, 1)) * g.n[0] +
+                                 g.cell_of(p, 0));
+  };
+  // The particles sorted by cell (ascending index within a cell), positions copied in that order
+  // for the inner loop: a counting sort on one or two threads, a radix sort on a larger team.
   cell_.resize(n);
-  cell_start_.assign(ncells + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t c = (static_cast<std::size_t>(g.cell_of(x[i], 2)) * g.n[1] + g.cell_of(x[i], 1)) * g.n[0] +
-                          g.cell_of(x[i], 0);
-    cell_[i] = static_cast<uint32_t>(c);
-    ++cell_start_[c + 1];
-  }
-  for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
-  members_.resize(n);
-  sorted_x_.resize(n);
-  {
+  if (bin_on_team) {
+#pragma omp parallel for schedule(static) num_threads(nparts)
+    for (std::size_t i = 0; i < n; ++i) cell_[i] = cell_of(x[i]);
+    sort_by_cell_on_team(x, ncells, nparts);
+  } else {
+    const auto serial_start = std::chrono::steady_clock::now();
+    cell_start_.assign(ncells + 1, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+      cell_[i] = cell_of(x[i]);
+      ++cell_start_[cell_[i] + 1];
+    }
+    for (std::size_t c = 0; c < ncells; ++c) cell_start_[c + 1] += cell_start_[c];
+    members_.resize(n);
+    sorted_x_.resize(n);
     std::vector<uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) {
       const uint32_t m = fill[cell_[i]]++;
       members_[m] = static_cast<int32_t>(i);
       sorted_x_[m] = x[i];
     }
+    serial_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - serial_start).count();
   }
-
-  serial_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - serial_start).count();
 
   // One pass: each part appends the rows of its particles (ascending i) to its own buffer; the
   // buffers are then concatenated in part order.
-  int nparts = n > parallel_min_ ? std::max(1, omp_get_max_threads()) : 1;
-  if (team_limit_ > 0) nparts = std::min(nparts, team_limit_);
   if (parts_.size() < static_cast<std::size_t>(nparts)) parts_.resize(static_cast<std::size_t>(nparts));
   start_.assign(n + 1, 0);
   auto build_rows = [&](int k) {

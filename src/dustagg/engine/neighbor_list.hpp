@@ -40,12 +40,16 @@ class NeighborList {
   int32_t neighbor(std::size_t k) const { return index_[k]; }
   std::size_t pair_count() const { return index_.size(); }
   long builds() const { return builds_; }
-  // Seconds of the builds spent on one thread (binning and the counting sort), for the step's
-  // serial fraction (StepTimers::serial).
+  // Seconds of the builds spent on one thread (binning and the counting sort, on teams of fewer
+  // than kBinOnTeamMinThreads), for the step's serial fraction (StepTimers::serial).
   double serial_seconds() const { return serial_seconds_; }
+  // From this many threads on, the binning runs on the team (a radix sort: more work than the
+  // counting sort, which one or two threads do faster); the list is the same either way.
+  static constexpr int kBinOnTeamMinThreads = 3;
 
  private:
   void build_brute_force(const std::vector<Vec3>& x, const Box& box);
+  void sort_by_cell_on_team(const std::vector<Vec3>& x, std::size_t ncells, int nparts);
   double cutoff_ = 0, skin_ = 0;
   std::size_t parallel_min_ = kParallelMin;
   int team_limit_ = 0;
@@ -60,6 +64,8 @@ class NeighborList {
   // Build scratch, kept between builds (no allocation per build once sized).
   std::vector<uint32_t> cell_, cell_start_;
   std::vector<int32_t> members_;
+  std::vector<uint32_t> key_a_, key_b_, radix_counts_;  // the radix sort's keys and per-thread counts
+  std::vector<int32_t> idx_b_;
   std::vector<Vec3> sorted_x_;
   std::vector<std::vector<int32_t>> parts_;
 };
