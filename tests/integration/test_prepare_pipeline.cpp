@@ -7,10 +7,16 @@
 
 #include "dustagg/build/aggregate_stats.hpp"
 #include "dustagg/build/bcca.hpp"
+#include "dustagg/build/cpe.hpp"
 #include "dustagg/build/compress.hpp"
 #include "dustagg/build/relax.hpp"
 #include "dustagg/build/sphere_cut.hpp"
+#include "dustagg/engine/reference_stepper.hpp"
 #include "dustagg/physics/material.hpp"
+
+#include "../physics/bitwise.hpp"
+
+#include <random>
 
 using namespace dustagg;
 
@@ -89,6 +95,45 @@ TEST(PreparePipeline, CompressCutAndRelax) {
   }
   EXPECT_LT(norm(p_tot), 1e-9 * sphere.size());
   EXPECT_LT(norm(l_tot), 1e-6 * sphere.size() * r1);
+}
+
+// The relaxation on the backend seam (issue 14): stepped by the reference stepper, a relaxation
+// (damping, contacts breaking as the sphere springs back, the stop criterion, fragments dropped)
+// ends where the CPU engine's ends, bit for bit, with its checkpoints offered the same states.
+TEST(PreparePipeline, RelaxationOnTheReferenceStepperIsTheEngines) {
+  const MaterialConstants mc = derive_constants(Material::ice());
+  CpeOptions co;
+  co.radius_r1 = 5;
+  co.phi = 0.5;
+  co.seed = 3;
+  Aggregate start = build_cpe(co, mc);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> kick(0.0, 1.5);  // enough to break a contact on the way (183 -> 182)
+  for (auto& v : start.particles.v) v = {kick(rng), kick(rng), kick(rng)};
+  auto relax_on = [&](const StepperFactory& backend, std::vector<int64_t>& offered) {
+    Aggregate a = start;
+    RelaxHooks hooks;
+    hooks.backend = backend;
+    hooks.checkpoint = [&](const Stepper& s, const RelaxCursor&, bool) { offered.push_back(s.step_count()); };
+    const RelaxReport r = relax_aggregate(a, ContactParams::from(mc), RelaxOptions::fast(), {}, &hooks);
+    return std::pair{a, r};
+  };
+  std::vector<int64_t> offered_cpu, offered_ref;
+  const auto [cpu, rc] = relax_on({}, offered_cpu);
+  const auto [ref, rr] = relax_on([](System&& s) { return std::make_unique<ReferenceStepper>(s); }, offered_ref);
+  ASSERT_GT(rc.contacts_before, 0u);
+  EXPECT_NE(rc.contacts_after, rc.contacts_before) << "no contact broke or formed: the kick is too weak to test events";
+  EXPECT_GT(offered_cpu.size(), 10u);
+  EXPECT_EQ(offered_cpu, offered_ref);
+  EXPECT_EQ(rc.converged, rr.converged);
+  EXPECT_TRUE(tsupport::same_bits(rc.time, rr.time));
+  EXPECT_TRUE(tsupport::same_bits(rc.ke_per_monomer, rr.ke_per_monomer));
+  EXPECT_EQ(rc.contacts_after, rr.contacts_after);
+  ASSERT_EQ(cpu.size(), ref.size());
+  EXPECT_TRUE(tsupport::same_bits(cpu.particles.x, ref.particles.x));
+  EXPECT_TRUE(tsupport::same_bits(cpu.particles.v, ref.particles.v));
+  EXPECT_TRUE(tsupport::same_bits(cpu.particles.omega, ref.particles.omega));
+  EXPECT_EQ(cpu.contacts.pair, ref.contacts.pair);
 }
 
 }  // namespace

@@ -38,7 +38,7 @@ Vec3 solve3(const double a[3][3], const Vec3& b) {
 // Kinetic energy per monomer of the largest component in its own centre-of-mass frame. Fragments
 // that broke off keep their flight energy for ever (nothing damps free motion), so counting them
 // would stop the criterion from ever being met; they are dropped at the end anyway.
-double internal_kinetic_energy_per_monomer(const System& sys) {
+double internal_kinetic_energy_per_monomer(const Stepper& sys) {
   const Particles& p = sys.particles();
   std::size_t ncomp = 0;
   const auto label = component_labels(p.size(), sys.contacts(), &ncomp);
@@ -92,12 +92,22 @@ RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOpt
   rep.monomers_before = agg.size();
   rep.contacts_before = agg.contacts.size();
   params.damping = opt.damping;
-  System fresh;
-  if (!(hooks && hooks->resume)) {
+  System state;
+  if (hooks && hooks->resume) {
+    state = std::move(*hooks->resume);
+  } else {
     sort_for_locality(agg, params.r1);
-    fresh = make_system(std::move(agg), params, opt.dt);
+    state = make_system(std::move(agg), params, opt.dt);
   }
-  System& sys = hooks && hooks->resume ? *hooks->resume : fresh;
+  const std::unique_ptr<Stepper> stepper =
+      hooks && hooks->backend ? hooks->backend(std::move(state)) : std::make_unique<System>(std::move(state));
+  Stepper& sys = *stepper;
+  StepTimers analysis;  // the stop criterion's checks
+  auto timers = [&] {
+    StepTimers t = sys.step_timers();
+    t.analysis += analysis.analysis;
+    return t;
+  };
   const auto steps_per_sample = std::max<int64_t>(1, std::llround(opt.sample_every / opt.dt));
   RelaxCursor cur = hooks && hooks->resume ? hooks->cursor : RelaxCursor{};
   if (cur.last_count < 0) cur.last_count = static_cast<int64_t>(sys.contacts().size());
@@ -110,7 +120,7 @@ RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOpt
       if (hooks && hooks->stop && hooks->stop()) {
         if (hooks->checkpoint) hooks->checkpoint(sys, cur, true);
         rep.interrupted = true;
-        rep.timers = sys.timers();
+        rep.timers = timers();
         return rep;
       }
       sys.run(std::min(kRelaxStopPoll, until - sys.step_count()));
@@ -119,7 +129,7 @@ RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOpt
     const auto count = static_cast<int64_t>(sys.contacts().size());
     if (count != cur.last_count) { cur.last_count = count; cur.last_change = t; }
     {
-      ScopedTimer timer(sys.timers().analysis);
+      ScopedTimer timer(analysis.analysis);
       ke = internal_kinetic_energy_per_monomer(sys);
     }
     if (progress) progress({t, static_cast<std::size_t>(count), ke, t - cur.last_change});
@@ -130,7 +140,7 @@ RelaxReport relax_aggregate(Aggregate& agg, ContactParams params, const RelaxOpt
   }
   rep.time = t;
   rep.ke_per_monomer = ke;
-  rep.timers = sys.timers();
+  rep.timers = timers();
   agg = extract_aggregate(sys);
   keep_largest_component(agg);
   remove_rigid_motion(agg, params.I1);

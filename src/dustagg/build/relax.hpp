@@ -47,12 +47,16 @@ struct RelaxCursor {
 // `checkpoint` gets the state and relax_aggregate returns with `interrupted` set (agg is then
 // unspecified).
 // `checkpoint` is also offered the state after every sample (stopping = false; it may ignore it).
-// With `resume`, the relaxation continues that state (from a checkpoint) instead of starting from agg.
+// With `resume`, the relaxation continues that state (from a checkpoint; moved from) instead of
+// starting from agg.
+// `backend` steps the relaxation (engine/stepper.hpp; empty: the CPU engine): the relaxation
+// measures and checkpoints it through the Stepper views only.
 struct RelaxHooks {
   std::function<bool()> stop;
-  std::function<void(const System&, const RelaxCursor&, bool stopping)> checkpoint;
+  std::function<void(const Stepper&, const RelaxCursor&, bool stopping)> checkpoint;
   System* resume = nullptr;
   RelaxCursor cursor;
+  StepperFactory backend;
 };
 inline constexpr int64_t kRelaxStopPoll = 100;
 

@@ -29,7 +29,7 @@ RelaxReport run_relaxation(Aggregate& agg, const MaterialConstants& c, const Rel
     }
     const std::atomic<bool>& stop = stop_on_signals();
     hooks.stop = [&stop] { return stop.load(); };
-    hooks.checkpoint = [&](const System& sys, const RelaxCursor& cur, bool stopping) {
+    hooks.checkpoint = [&](const Stepper& sys, const RelaxCursor& cur, bool stopping) {
       const auto now = std::chrono::steady_clock::now();
       if (!stopping && std::chrono::duration<double>(now - last).count() < ckp->every_s) return;
       last = now;
