@@ -20,6 +20,7 @@ class StoppingStepper final : public Stepper {
     inner_->run(n);
     if (stop_ && --left_ == 0) stop_->store(true);
   }
+  void set_box(double L, double Ldot) override { inner_->set_box(L, Ldot); }
   const ContactParams& params() const override { return inner_->params(); }
   double dt() const override { return inner_->dt(); }
   const Box& box() const override { return inner_->box(); }

@@ -41,7 +41,7 @@ TEST(PreparePipeline, CompressCutAndRelax) {
   cb.log = [&](const CompressRow& r) {
     if (r.phi > 0.49) { p_sum += r.pressure; ++p_rows; }
   };
-  cb.snapshot = [&](double, const System& sys) {
+  cb.snapshot = [&](double, const Stepper& sys) {
     cell = extract_aggregate(sys);
     z_end = 2.0 * sys.contacts().size() / sys.particles().size();
   };
@@ -134,6 +134,50 @@ TEST(PreparePipeline, RelaxationOnTheReferenceStepperIsTheEngines) {
   EXPECT_TRUE(tsupport::same_bits(cpu.particles.v, ref.particles.v));
   EXPECT_TRUE(tsupport::same_bits(cpu.particles.omega, ref.particles.omega));
   EXPECT_EQ(cpu.contacts.pair, ref.contacts.pair);
+}
+
+// The compression on the backend seam (issue 14): stepped by the reference stepper through
+// Stepper::run_with_box (the box moved before every step, a hold at the first target, damping),
+// the cells at both targets and every log row equal the CPU engine's, bit for bit.
+TEST(PreparePipeline, CompressionOnTheReferenceStepperIsTheEngines) {
+  const MaterialConstants mc = derive_constants(Material::ice());
+  const BccaResult b = build_bcca({128, 9}, mc.r1);
+  const Aggregate cell0 = make_initial_cell(b.agg, mc.r1);
+  CompressOptions opt;
+  opt.targets = {0.1, 0.2};
+  opt.strain_rate = 1e-3;
+  opt.hold_time = 200;
+  opt.log_every = 50;
+  struct Result {
+    std::vector<Aggregate> cells;
+    std::vector<CompressRow> rows;
+  };
+  auto compress_on = [&](const StepperFactory& backend) {
+    Result r;
+    CompressCallbacks cb;
+    cb.backend = backend;
+    cb.log = [&](const CompressRow& row) { r.rows.push_back(row); };
+    cb.snapshot = [&](double, const Stepper& sys) { r.cells.push_back(extract_aggregate(sys)); };
+    compress_cell(cell0, ContactParams::from(mc), opt, cb);
+    return r;
+  };
+  const Result cpu = compress_on({});
+  const Result ref = compress_on([](System&& s) { return std::make_unique<ReferenceStepper>(s); });
+  ASSERT_EQ(cpu.cells.size(), 2u);
+  ASSERT_EQ(ref.cells.size(), 2u);
+  ASSERT_GT(cpu.cells.back().contacts.size(), cell0.contacts.size()) << "no contact made: the compression tests nothing";
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_TRUE(tsupport::same_bits(cpu.cells[k].box.L, ref.cells[k].box.L)) << "target " << k;
+    EXPECT_TRUE(tsupport::same_bits(cpu.cells[k].particles.x, ref.cells[k].particles.x)) << "target " << k;
+    EXPECT_TRUE(tsupport::same_bits(cpu.cells[k].particles.v, ref.cells[k].particles.v)) << "target " << k;
+    EXPECT_EQ(cpu.cells[k].contacts.pair, ref.cells[k].contacts.pair) << "target " << k;
+  }
+  ASSERT_EQ(cpu.rows.size(), ref.rows.size());
+  for (std::size_t k = 0; k < cpu.rows.size(); ++k) {
+    EXPECT_EQ(cpu.rows[k].step, ref.rows[k].step) << "row " << k;
+    EXPECT_TRUE(tsupport::same_bits(cpu.rows[k].pressure, ref.rows[k].pressure)) << "row " << k;
+    EXPECT_TRUE(tsupport::same_bits(cpu.rows[k].dissipated_total, ref.rows[k].dissipated_total)) << "row " << k;
+  }
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "dustagg/build/compress.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <cmath>
 #include <stdexcept>
 #include <unordered_set>
@@ -26,15 +27,15 @@ std::vector<Vec3> wrapped(const std::vector<Vec3>& x, double L) {
   return w;
 }
 
-CompressRow make_row(const System& sys) {
-  const EnergyBooks e = sys.energy();
+CompressRow make_row(const Stepper& sys) {
+  const EnergyBooks e = energy_books(sys);
   const double L = sys.box().L, n = static_cast<double>(sys.particles().size());
   CompressRow r;
   r.step = sys.step_count();
   r.time = sys.time();
   r.L = L;
   r.phi = cell_filling_factor(sys.particles().size(), L, sys.params().r1);
-  r.pressure = sys.virial_pressure();
+  r.pressure = virial_pressure(sys);
   r.pressure_contacts = r.pressure - 2 * e.kinetic_translation / (3 * L * L * L);  // sum m v^2 = 2 K_trans
   r.contacts = sys.contacts().size();
   r.mean_coordination = 2.0 * static_cast<double>(r.contacts) / n;
@@ -160,9 +161,18 @@ double first_image_contact_side(const Aggregate& cell, double r1) {
 namespace {
 
 // The compression loop from a cursor; `first_row` writes the log row of the starting state.
-StepTimers run_compression(System& sys, const CompressOptions& opt, const CompressCallbacks& cb, CompressCursor& cur,
+StepTimers run_compression(System&& state, const CompressOptions& opt, const CompressCallbacks& cb, CompressCursor& cur,
                            bool first_row, bool* interrupted) {
   if (!(opt.strain_rate > 0) || !(opt.dt > 0)) throw std::invalid_argument("strain rate and dt must be positive");
+  const std::unique_ptr<Stepper> stepper = cb.backend ? cb.backend(std::move(state)) : std::make_unique<System>(std::move(state));
+  Stepper& sys = *stepper;
+  StepTimers driver_time;  // the driver's own share: analysis and output
+  auto timers = [&] {
+    StepTimers t = sys.step_timers();
+    t.analysis += driver_time.analysis;
+    t.output += driver_time.output;
+    return t;
+  };
   const double r1 = sys.params().r1;
   const std::size_t n = sys.particles().size();
   std::vector<double> targets = opt.targets;
@@ -175,23 +185,23 @@ StepTimers run_compression(System& sys, const CompressOptions& opt, const Compre
     if (!cb.log) return;
     CompressRow row;
     {
-      ScopedTimer timer(sys.timers().analysis);
+      ScopedTimer timer(driver_time.analysis);
       row = make_row(sys);
     }
-    ScopedTimer timer(sys.timers().output);
+    ScopedTimer timer(driver_time.output);
     cb.log(row);
   };
   auto emit = [&](double remaining) {
     log_row();
     if (cb.progress)
       cb.progress({sys.time(), cell_filling_factor(n, sys.box().L, r1), sys.box().L, remaining, sys.time() - t_begin});
-    ScopedTimer timer(sys.timers().output);
+    ScopedTimer timer(driver_time.output);
     if (cb.checkpoint) cb.checkpoint(sys, cur, false);
   };
-  // After each step: true when a stop was asked for (the checkpoint is then written).
+  // Between pieces of steps: true when a stop was asked for (the checkpoint is then written).
   auto stopping = [&] {
     if (!cb.stop || !cb.stop()) return false;
-    ScopedTimer timer(sys.timers().output);
+    ScopedTimer timer(driver_time.output);
     if (cb.checkpoint) cb.checkpoint(sys, cur, true);
     if (interrupted) *interrupted = true;
     return true;
@@ -200,21 +210,33 @@ StepTimers run_compression(System& sys, const CompressOptions& opt, const Compre
     const double L_last = cell_side_for(n, targets.back(), r1);
     return std::log(L / L_last) / opt.strain_rate + opt.hold_time * static_cast<double>(targets.size() - next);
   };
+  // Steps to the next log row, at most kCompressStopPoll (a stop is answered within them).
+  auto piece = [&](int64_t left) {
+    return std::min({kCompressStopPoll, log_steps - sys.step_count() % log_steps, left});
+  };
 
   if (first_row) emit(remaining_time(sys.box().L, cur.next));
   for (; cur.next < targets.size(); ++cur.next) {
     const double L_target = cell_side_for(n, targets[cur.next], r1);
     if (cur.held < 0) {
       // L(t) = L_s exp(-C_v (t - t_s)) evaluated from the step count (no drift), clamped to hit
-      // the target side exactly on the step that crosses it.
+      // the target side exactly on the step that crosses it, where the approach ends.
+      auto side_at = [&](int64_t k) {
+        const double L = cur.L_start * std::exp(-opt.strain_rate * opt.dt * static_cast<double>(k));
+        return L < L_target ? L_target : L;
+      };
       while (sys.box().L > L_target) {
-        ++cur.k;
-        double L = cur.L_start * std::exp(-opt.strain_rate * opt.dt * static_cast<double>(cur.k));
-        if (L < L_target) L = L_target;
-        sys.set_box(L, -opt.strain_rate * L);
-        sys.step();
-        if (sys.step_count() % log_steps == 0) emit(remaining_time(L, cur.next));
-        if (stopping()) return sys.timers();
+        int64_t steps = piece(kCompressStopPoll);
+        for (int64_t m = 1; m < steps; ++m)
+          if (!(side_at(cur.k + m) > L_target)) { steps = m; break; }
+        const int64_t k0 = cur.k;
+        sys.run_with_box(steps, [&](int64_t m) {
+          const double L = side_at(k0 + m);
+          return std::pair{L, -opt.strain_rate * L};
+        });
+        cur.k += steps;
+        if (sys.step_count() % log_steps == 0) emit(remaining_time(sys.box().L, cur.next));
+        if (stopping()) return timers();
       }
       cur.held = 0;
     }
@@ -222,23 +244,24 @@ StepTimers run_compression(System& sys, const CompressOptions& opt, const Compre
       sys.set_box(L_target, 0.0);
       const auto hold_steps = std::llround(opt.hold_time / opt.dt);
       while (cur.held < hold_steps) {
-        sys.step();
-        ++cur.held;
+        const int64_t steps = piece(hold_steps - cur.held);
+        sys.run(steps);
+        cur.held += steps;
         if (sys.step_count() % log_steps == 0)
           emit(remaining_time(L_target, cur.next) - opt.hold_time * static_cast<double>(cur.held) / hold_steps);
-        if (stopping()) return sys.timers();
+        if (stopping()) return timers();
       }
     }
     log_row();
     {
-      ScopedTimer timer(sys.timers().output);
+      ScopedTimer timer(driver_time.output);
       if (cb.snapshot) cb.snapshot(targets[cur.next], sys);
     }
     cur.L_start = sys.box().L;
     cur.k = 0;
     cur.held = -1;
   }
-  return sys.timers();
+  return timers();
 }
 
 }  // namespace
@@ -263,12 +286,12 @@ StepTimers compress_cell(Aggregate cell, const ContactParams& params, const Comp
   sys.restore_clock(start_time, start_step);
   CompressCursor cur;
   cur.L_start = sys.box().L;
-  return run_compression(sys, opt, cb, cur, true, interrupted);
+  return run_compression(std::move(sys), opt, cb, cur, true, interrupted);
 }
 
 StepTimers continue_compression(System& sys, const CompressOptions& opt, const CompressCallbacks& cb, CompressCursor cur,
                                 bool* interrupted) {
-  return run_compression(sys, opt, cb, cur, false, interrupted);
+  return run_compression(std::move(sys), opt, cb, cur, false, interrupted);
 }
 
 }  // namespace dustagg

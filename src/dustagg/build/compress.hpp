@@ -54,12 +54,18 @@ struct CompressCursor {
 
 struct CompressCallbacks {
   std::function<void(const CompressRow&)> log;
-  std::function<void(double target, const System&)> snapshot;  // at each target (box at L_target)
-  std::function<void(const CompressProgress&)> progress;       // once per log row
+  std::function<void(double target, const Stepper&)> snapshot;  // at each target (box at L_target)
+  std::function<void(const CompressProgress&)> progress;        // once per log row
   // Once per log row (stopping = false; may ignore) and when `stop` asks for it (stopping = true).
-  std::function<void(const System&, const CompressCursor&, bool stopping)> checkpoint;
-  std::function<bool()> stop;                                   // polled after every step
+  std::function<void(const Stepper&, const CompressCursor&, bool stopping)> checkpoint;
+  // Polled every kCompressStopPoll steps at most (and at every log row).
+  std::function<bool()> stop;
+  // What steps the compression (engine/stepper.hpp; empty: the CPU engine). The compression
+  // measures and checkpoints it through the Stepper views only, and moves the box through
+  // Stepper::run_with_box, so a GPU backend keeps the state on the device between log rows.
+  StepperFactory backend;
 };
+inline constexpr int64_t kCompressStopPoll = 100;
 
 // The initial periodic box of 6.1 for an open aggregate: L0 = max extent + 2 r1, enlarged by 1%
 // until no non-bonded minimum-image pair touches; the aggregate is translated into [0, L0)^3.
@@ -77,8 +83,9 @@ std::size_t new_touching_pairs(const Aggregate& cell, double L, double r1);
 StepTimers compress_cell(Aggregate cell, const ContactParams& params, const CompressOptions& opt,
                    const CompressCallbacks& cb, double start_time = 0, int64_t start_step = 0,
                    bool* interrupted = nullptr);
-// Continues a compression from a checkpoint's state and cursor (no log row at the start: the run
-// that wrote the checkpoint has written it). Both return with `interrupted` when `stop` said so.
+// Continues a compression from a checkpoint's state (moved from) and cursor (no log row at the
+// start: the run that wrote the checkpoint has written it). Both return with `interrupted` when
+// `stop` said so.
 StepTimers continue_compression(System& sys, const CompressOptions& opt, const CompressCallbacks& cb, CompressCursor cur,
                                 bool* interrupted = nullptr);
 

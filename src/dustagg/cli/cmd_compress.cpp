@@ -170,14 +170,14 @@ void add_compress_command(CLI::App& app) {
 
     ProgressLine line("compress");
     auto last_ckpt = std::chrono::steady_clock::now();
-    auto cell_file = [&](const System& sys, double phi) {
+    auto cell_file = [&](const Stepper& sys, double phi) {
       AggregateFile out;
       out.agg = extract_aggregate(sys);
       out.material = f.material;
       out.kind = "periodic_cell";
       out.provenance = f.provenance;
       add_provenance(out, "compress", params);
-      const double P = sys.virial_pressure() * c.stress_unit_Pa;
+      const double P = virial_pressure(sys) * c.stress_unit_Pa;
       out.properties = {{"builder", "compress"}, {"phi", phi}, {"L_r1", sys.box().L / c.r1}, {"time_tc", sys.time()},
                         {"step", sys.step_count()}, {"wall_s", wall0 + line.elapsed_s()}, {"strain_rate_per_tc", a->rate}, {"pressure_Pa", P},
                         {"P_comp_Pa", compressive_strength(phi, c.E_roll_J, c.r1 * c.delta_c_m)},
@@ -196,7 +196,7 @@ void add_compress_command(CLI::App& app) {
     const std::atomic<bool>& stop = stop_on_signals();
     cb.stop = [&] { return stop.load(); };
     double t_stop = 0;
-    cb.checkpoint = [&](const System& sys, const CompressCursor& cur, bool stopping) {
+    cb.checkpoint = [&](const Stepper& sys, const CompressCursor& cur, bool stopping) {
       const auto now = std::chrono::steady_clock::now();
       if (!stopping && (!(a->checkpoint_min > 0) || std::chrono::duration<double>(now - last_ckpt).count() < 60 * a->checkpoint_min))
         return;
@@ -210,7 +210,7 @@ void add_compress_command(CLI::App& app) {
       if (stopping) t_stop = sys.time();
     };
     double t_end = t0;
-    cb.snapshot = [&](double phi, const System& sys) {
+    cb.snapshot = [&](double phi, const Stepper& sys) {
       t_end = sys.time();
       const std::string path = snapshot_name(a->prefix, phi);
       write_aggregate_file(path, cell_file(sys, phi));

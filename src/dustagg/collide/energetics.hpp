@@ -3,7 +3,7 @@
 // elastic energy, dissipation per channel, inter-body contacts. Code units.
 #include <cstdint>
 
-#include "dustagg/engine/energy_books.hpp"
+#include "dustagg/engine/observables.hpp"
 #include "dustagg/engine/stepper.hpp"
 
 namespace dustagg {

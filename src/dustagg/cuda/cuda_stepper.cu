@@ -529,6 +529,16 @@ void CudaStepper::run(int64_t nsteps) {
   download();
 }
 
+void CudaStepper::run_with_box(int64_t nsteps, const BoxSchedule& box_at) {
+  for (int64_t k = 1; k <= nsteps; ++k) {
+    const auto [L, Ldot] = box_at(k);
+    set_box(L, Ldot);
+    step_on_device();
+  }
+  check(cudaDeviceSynchronize(), "run_with_box");
+  download();
+}
+
 void CudaStepper::download() {
   const Device& d = *dev_;
   const auto n = static_cast<std::size_t>(d.n), nc = static_cast<std::size_t>(d.ncontacts);

@@ -34,7 +34,10 @@ class CudaStepper final : public Stepper {
   // nsteps steps on the device; the views below hold the state when this returns.
   void run(int64_t nsteps) override;
   // Periodic cell side and its rate for the coming step (moving boundaries), as System::set_box.
-  void set_box(double L, double Ldot) { host_.box.L = L; host_.box.Ldot = Ldot; }
+  void set_box(double L, double Ldot) override { host_.box.L = L; host_.box.Ldot = Ldot; }
+  // The box changes between steps on the host (each step's constants carry it), the state stays on
+  // the device until the last step.
+  void run_with_box(int64_t nsteps, const BoxSchedule& box_at) override;
 
   const ContactParams& params() const override { return host_.params; }
   double dt() const override { return host_.dt; }

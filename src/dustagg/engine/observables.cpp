@@ -3,7 +3,7 @@
 #include "dustagg/engine/system.hpp"
 
 #include "dustagg/engine/deterministic_sum.hpp"
-#include "dustagg/engine/energy_books.hpp"
+#include "dustagg/engine/observables.hpp"
 
 namespace dustagg {
 
@@ -58,28 +58,33 @@ Vec3 System::total_angular_momentum() const {
 
 // The load of contact c at the current state, without changing it (a copy of the state goes
 // through the law with no time advance; relaxation damping with the current velocities).
-ContactLoad System::current_load(std::size_t c) const {
-  const auto [i, j] = contacts_.pair[c];
+ContactLoad current_load(const Stepper& s, std::size_t c) {
+  const Particles& p = s.particles();
+  const Box& box = s.box();
+  const auto [i, j] = s.contacts().pair[c];
   ImageShift sh;
-  const Vec3 r12 = box_.minimum_image(particles_.x[i], particles_.x[j], sh);
-  const ContactGeometry g = contact_geometry(r12, params_.r1);
-  ContactState s = contacts_.state[c];
+  const Vec3 r12 = box.minimum_image(p.x[i], p.x[j], sh);
+  const ContactGeometry g = contact_geometry(r12, s.params().r1);
+  ContactState st = s.contacts().state[c];
   ChannelEnergy dis;
   ContactKinematics k;
   k.r12 = r12;
-  k.v_rel_half = box_.relative_velocity(particles_.v[i], particles_.v[j], sh);
+  k.v_rel_half = box.relative_velocity(p.v[i], p.v[j], sh);
   const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
-  return ContactLaw::full<true>(params_, g, 1.0 / g.d, fn, k, 0.0, s, dis);
+  return ContactLaw::full<true>(s.params(), g, 1.0 / g.d, fn, k, 0.0, st, dis);
 }
 
-double System::virial_pressure() const {
-  if (!box_.periodic) return 0.0;
-  const double kin = deterministic_sum<double>(particles_.size(), [&](std::size_t i) { return norm2(particles_.v[i]); });
-  const double vir = deterministic_sum<double>(contacts_.size(), [&](std::size_t c) {
-    const auto [i, j] = contacts_.pair[c];
-    return dot(box_.minimum_image(particles_.x[i], particles_.x[j]), current_load(c).force1);
+double virial_pressure(const Stepper& s) {
+  const Box& box = s.box();
+  if (!box.periodic) return 0.0;
+  const Particles& p = s.particles();
+  const ContactTable& contacts = s.contacts();
+  const double kin = deterministic_sum<double>(p.size(), [&](std::size_t i) { return norm2(p.v[i]); });
+  const double vir = deterministic_sum<double>(contacts.size(), [&](std::size_t c) {
+    const auto [i, j] = contacts.pair[c];
+    return dot(box.minimum_image(p.x[i], p.x[j]), current_load(s, c).force1);
   });
-  return (kin + vir) / (3 * box_.L * box_.L * box_.L);
+  return (kin + vir) / (3 * box.L * box.L * box.L);
 }
 
 }  // namespace dustagg

@@ -43,7 +43,7 @@ class ReferenceStepper final : public Stepper {
   const std::vector<ContactLoad>& last_loads() const { return last_loads_; }
 
   // Set box side and rate for the coming step (moving boundaries), as System::set_box.
-  void set_box(double L, double Ldot) { box_.L = L; box_.Ldot = Ldot; }
+  void set_box(double L, double Ldot) override { box_.L = L; box_.Ldot = Ldot; }
 
  private:
   struct Touching {

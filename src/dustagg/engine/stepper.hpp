@@ -8,6 +8,7 @@
 #include <functional>
 #include <memory>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "dustagg/engine/box.hpp"
@@ -31,6 +32,20 @@ class Stepper {
   // nsteps whole steps; a backend that keeps its state elsewhere (device memory) has it back in
   // the views below when this returns.
   virtual void run(int64_t nsteps) = 0;
+  // Periodic cell side and its rate for the coming steps (moving boundaries).
+  virtual void set_box(double L, double Ldot) = 0;
+  // The box of each of nsteps steps: box_at(k) = {L, Ldot} for the k-th of them (k = 1..nsteps).
+  using BoxSchedule = std::function<std::pair<double, double>(int64_t k)>;
+  // nsteps steps, the box of each set from box_at before it: set_box then run(1), nsteps times
+  // (a compression). A backend that keeps its state elsewhere overrides it to bring the state
+  // back only at the end.
+  virtual void run_with_box(int64_t nsteps, const BoxSchedule& box_at) {
+    for (int64_t k = 1; k <= nsteps; ++k) {
+      const auto [L, Ldot] = box_at(k);
+      set_box(L, Ldot);
+      run(1);
+    }
+  }
 
   virtual const ContactParams& params() const = 0;
   virtual double dt() const = 0;

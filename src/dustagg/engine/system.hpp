@@ -7,7 +7,7 @@
 #include "dustagg/engine/box.hpp"
 #include "dustagg/engine/deterministic_sum.hpp"
 #include "dustagg/engine/contact_table.hpp"
-#include "dustagg/engine/energy_books.hpp"
+#include "dustagg/engine/observables.hpp"
 #include "dustagg/engine/neighbor_list.hpp"
 #include "dustagg/engine/particles.hpp"
 #include "dustagg/engine/stepper.hpp"
@@ -53,7 +53,7 @@ class System final : public Stepper {
   void set_near_skin(double skin) { near_skin_ = skin; near_valid_ = false; }
 
   // Periodic cell side and its rate for the coming step (moving boundaries).
-  void set_box(double L, double Ldot);
+  void set_box(double L, double Ldot) override;
 
   // Creates contacts for all touching pairs not yet in contact and evaluates the forces at the
   // current time level (no motion). Call once after building the state, and after edits.
@@ -78,10 +78,10 @@ class System final : public Stepper {
   Vec3 total_momentum() const;
   Vec3 total_angular_momentum() const;
   // Virial pressure (PHYSICS.md 6.4) for a periodic cell; code units F_c / delta_c^2.
-  double virial_pressure() const;
+  double virial_pressure() const { return dustagg::virial_pressure(*this); }
   // The force and torques of contact c at the current state (step() does not keep them per
   // contact: they go straight into the particles' sums, and storing them would cost 72 B a contact).
-  ContactLoad current_load(std::size_t c) const;
+  ContactLoad current_load(std::size_t c) const { return dustagg::current_load(*this, c); }
 
   // For the tests of the contact law: while on, every step records the load of each contact, as
   // ReferenceStepper::last_loads() does (the pass does not keep them otherwise).

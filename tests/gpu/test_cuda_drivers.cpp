@@ -1,6 +1,8 @@
-// `collide --device gpu`: the collision driver on the CUDA backend (through the backend seam,
-// engine/stepper.hpp) gives the CPU engine's run bit for bit, and a run cut on the GPU continues
-// on the CPU. Label `gpu`: needs a CUDA device; without one this fails, it does not skip.
+// The drivers on the CUDA backend (through the backend seam, engine/stepper.hpp): `collide
+// --device gpu` gives the CPU engine's run bit for bit and a run cut on the GPU continues on the
+// CPU; a compression (the box moved before every step by CudaStepper::run_with_box, a hold,
+// damping) and a relaxation give the CPU engine's cells. Label `gpu`: needs a CUDA device;
+// without one these fail, they do not skip.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -11,7 +13,10 @@
 #include <unistd.h>
 
 #include "dustagg/backend/make_stepper.hpp"
+#include "dustagg/build/bcca.hpp"
+#include "dustagg/build/compress.hpp"
 #include "dustagg/build/cpe.hpp"
+#include "dustagg/build/relax.hpp"
 #include "dustagg/collide/collision_run.hpp"
 #include "../integration/stopping_stepper.hpp"
 
@@ -34,7 +39,7 @@ std::string bytes_of(const fs::path& p) {
 
 }  // namespace
 
-TEST(CudaCollision, GpuRunEqualsCpuRunAndContinuesOnTheCpu) {
+TEST(CudaDrivers, CollisionEqualsTheCpuAndContinuesOnIt) {
   const fs::path root = fs::temp_directory_path() / ("dustagg-test-gpu-collide-" + std::to_string(::getpid()));
   fs::remove_all(root);
   fs::create_directories(root);
@@ -76,4 +81,45 @@ TEST(CudaCollision, GpuRunEqualsCpuRunAndContinuesOnTheCpu) {
   EXPECT_EQ(summary_physics(root / "cpu"), summary_physics(root / "cut"));
   EXPECT_EQ(bytes_of(root / "cpu" / "timeseries.csv"), bytes_of(root / "cut" / "timeseries.csv"));
   fs::remove_all(root);
+}
+
+TEST(CudaDrivers, CompressionAndRelaxationEqualTheCpu) {
+  const MaterialConstants mc = derive_constants(Material::ice());
+  const BccaResult b = build_bcca({512, 4}, mc.r1);
+  const Aggregate cell0 = make_initial_cell(b.agg, mc.r1);
+  CompressOptions opt;
+  opt.targets = {0.15, 0.3};
+  opt.strain_rate = 1e-3;
+  opt.hold_time = 200;
+  auto compress_on = [&](const StepperFactory& backend) {
+    std::vector<Aggregate> cells;
+    CompressCallbacks cb;
+    cb.backend = backend;
+    cb.snapshot = [&](double, const Stepper& sys) { cells.push_back(extract_aggregate(sys)); };
+    compress_cell(cell0, ContactParams::from(mc), opt, cb);
+    return cells;
+  };
+  const auto cpu = compress_on({}), gpu = compress_on(stepper_factory(Device::gpu));
+  ASSERT_EQ(cpu.size(), 2u);
+  ASSERT_EQ(gpu.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(cpu[k].particles.x, gpu[k].particles.x) << "target " << k;
+    EXPECT_EQ(cpu[k].contacts.pair, gpu[k].contacts.pair) << "target " << k;
+  }
+
+  CpeOptions co;
+  co.radius_r1 = 8;
+  co.phi = 0.5;
+  co.seed = 6;
+  const Aggregate sphere = build_cpe(co, mc);
+  auto relax_on = [&](const StepperFactory& backend) {
+    Aggregate a = sphere;
+    RelaxHooks hooks;
+    hooks.backend = backend;
+    relax_aggregate(a, ContactParams::from(mc), RelaxOptions::fast(), {}, &hooks);
+    return a;
+  };
+  const Aggregate rc = relax_on({}), rg = relax_on(stepper_factory(Device::gpu));
+  EXPECT_EQ(rc.particles.x, rg.particles.x);
+  EXPECT_EQ(rc.contacts.pair, rg.contacts.pair);
 }

@@ -1,7 +1,8 @@
 #pragma once
-// The energy books of PHYSICS.md 2.9 of any stepper's state (the CPU engine, the reference
-// stepper, a GPU backend's state on the host): drivers measure every backend through these, so a
-// run's books do not depend on where its steps ran.
+// What is measured of any stepper's state (the CPU engine, the reference stepper, a GPU
+// backend's state on the host): the energy books of PHYSICS.md 2.9, each monomer's dissipation, a
+// contact's current load, the virial pressure. Drivers measure every backend through these, so a
+// run's measurements do not depend on where its steps ran.
 #include <vector>
 
 #include "dustagg/engine/stepper.hpp"
@@ -24,5 +25,13 @@ EnergyBooks energy_books(const Stepper& s);
 // Each monomer's cumulative dissipation: its share of the books of broken and created contacts
 // (Stepper::particle_books) plus half of each live contact's books.
 std::vector<ChannelEnergy> monomer_dissipation(const Stepper& s);
+
+// The force and torques of contact c at the current state (no time advance; relaxation damping
+// with the current velocities).
+ContactLoad current_load(const Stepper& s, std::size_t c);
+
+// Virial pressure (PHYSICS.md 6.4) of a periodic cell (0 for an open box); code units
+// F_c / delta_c^2.
+double virial_pressure(const Stepper& s);
 
 }  // namespace dustagg
