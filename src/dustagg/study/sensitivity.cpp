@@ -179,8 +179,10 @@ nlohmann::json analyse_sensitivity(const std::vector<StudyRuns>& studies, const 
       row["logistic"] = lg;
       row["interpolation"] = in;
       if (i > 0) {
-        auto ratio = [&](const std::map<Key, double>& v, const std::map<Key, double>& b) {
-          const auto a = v.find(k), c = b.find(k);
+        // A copy of the binding: clang 14 (the fuzzing build) does not capture structured bindings.
+        const Key key = k;
+        auto ratio = [&key](const std::map<Key, double>& v, const std::map<Key, double>& b) {
+          const auto a = v.find(key), c = b.find(key);
           return (a == v.end() || c == b.end()) ? kNaN : a->second / c->second;
         };
         row["shift"] = {{"logistic", {{"ratio", num(ratio(point[i].logistic_g, point[0].logistic_g))},
