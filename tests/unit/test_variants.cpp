@@ -161,24 +161,29 @@ TEST(Variants, ShareTheBaselineTasksUpstreamOfTheirKeys) {
   for (const auto& t : cend) {
     if (t.stage != Stage::Collide) continue;
     const StudyTask& b = *base_runs.at(t.id.substr(std::string("c_end.").size()));
-    ASSERT_EQ(t.args.size(), b.args.size());
-    for (std::size_t i = 0; i < t.args.size(); ++i) {
-      if (t.args[i] == b.args[i]) continue;
-      const std::string& opt = t.args[i - 1];
-      EXPECT_TRUE(opt == "--end-coefficient" || opt == "-o") << "differs in " << opt << ": " << t.args[i];
+    const auto ta = request_args(t.request), ba = request_args(b.request);
+    ASSERT_EQ(ta.size(), ba.size());
+    for (std::size_t i = 0; i < ta.size(); ++i) {
+      if (ta[i] == ba[i]) continue;
+      const std::string& opt = ta[i - 1];
+      EXPECT_TRUE(opt == "--end-coefficient" || opt == "-o") << "differs in " << opt << ": " << ta[i];
       if (opt == "--end-coefficient") {
-        EXPECT_EQ(t.args[i], "1660");
+        EXPECT_EQ(ta[i], "1660");
       }
     }
-    EXPECT_EQ(base[t.deps.at(0)].done_file, b.args[1]);  // the sphere: the baseline's task's output
+    const auto& tr = std::get<CollideRequest>(t.request), &br = std::get<CollideRequest>(b.request);
+    EXPECT_EQ(tr.cfg.end_coefficient, 1660);
+    EXPECT_EQ(tr.cfg.seed, br.cfg.seed);
+    EXPECT_EQ(base[t.deps.at(0)].done_file, br.a);  // the sphere: the baseline's task's output
     ++compared;
   }
   EXPECT_EQ(compared, 8);
   // The relaxation variant passes the A19 stop to its own spheres, cut from the baseline's cells.
   for (const auto& t : plan_one_study(s, dir, "relax_a19"))
     if (t.stage == Stage::Sphere) {
-      EXPECT_NE(std::find(t.args.begin(), t.args.end(), "--relax-ke"), t.args.end());
-      EXPECT_EQ(t.args[1].find(dir + "/prep/cell_s"), 0u) << t.args[1];
+      const auto& r = std::get<SphereRequest>(t.request);
+      EXPECT_GT(r.relax.ke, 0);
+      EXPECT_EQ(r.cell.find(dir + "/prep/cell_s"), 0u) << r.cell;
       EXPECT_EQ(t.done_file.find(variant_dir(dir, "relax_a19")), 0u) << t.done_file;
     }
 }

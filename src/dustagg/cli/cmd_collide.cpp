@@ -1,40 +1,14 @@
 #include <fmt/core.h>
-#include <nlohmann/json.hpp>
 
-#include <atomic>
-#include <filesystem>
-#include <fstream>
 #include <memory>
 
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
 #include "dustagg/cli/device_option.hpp"
-#include "dustagg/collide/collision_run.hpp"
-#include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
-#include "dustagg/io/team_record.hpp"
-
-namespace fs = std::filesystem;
+#include "dustagg/tasks/run_stage.hpp"
 
 namespace dustagg::cli {
-
-namespace {
-// The timing breakdown of the run (summary.json's timing_s), on stderr beside the progress line.
-void print_timing_breakdown(const std::string& summary_path) {
-  std::ifstream in(summary_path);
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded() || !j.contains("timing_s")) return;
-  const auto& t = j["timing_s"];
-  StepTimers tm;
-  tm.neighbor = t.value("neighbor", 0.0);
-  tm.contacts = t.value("contacts", 0.0);
-  tm.integration = t.value("integration", 0.0);
-  tm.analysis = t.value("analysis", 0.0);
-  tm.output = t.value("output", 0.0);
-  if (j.contains("team")) tm.team = team_from_json(j["team"]);
-  if (tm.total() > 0) fmt::print(stderr, "{}\n", timing_breakdown(tm));
-}
-}  // namespace
 
 void add_collide_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("collide", "collide two aggregates head-on and analyse the outcome and energy flows");
@@ -83,26 +57,10 @@ void add_collide_command(CLI::App& app) {
       throw InputError("--early-end", e.what());
     }
     set_threads(a->threads);
-    CollisionInputs in;
-    in.path_a = a->a;
-    in.path_b = a->b.empty() ? a->a : a->b;
-    in.a = read_aggregate_file(in.path_a);
-    in.b = a->b.empty() ? in.a : read_aggregate_file(in.path_b);
-    if (in.a.agg.box.periodic || in.b.agg.box.periodic)
-      throw InputError(in.a.agg.box.periodic ? in.path_a : in.path_b, "is a periodic cell; cut a sphere first (dustagg sphere)");
-    if (in.a.agg.size() == 0 || in.b.agg.size() == 0) throw InputError(in.path_a, "holds no monomers");
-    if (fs::exists(a->out) && !fs::is_directory(a->out)) throw InputError(a->out, "exists and is not a directory");
-    const fs::path summary = fs::path(a->out) / "summary.json";
-    if (fs::exists(summary)) {
-      if (!a->force) throw InputError(a->out, "holds a finished run (summary.json); use --force to overwrite or pick another directory");
-      fs::remove(summary);
-    }
-    if (a->force) remove_checkpoint((fs::path(a->out) / "checkpoint.bin").string());
     a->cfg.progress = !a->quiet;
-    const RunStatus st = run_collision(a->cfg, in, a->out, stop_on_signals());
-    if (st == RunStatus::Interrupted) std::exit(kInterruptedExit);
-    print_timing_breakdown(summary.string());
-    fmt::print("{}\n", summary.string());
+    // The work is the collide stage (tasks/collide_stage.cpp), which a study's task calls too.
+    if (run_collide({a->a, a->b, a->out, a->cfg, a->force}, stop_on_signals()) == RunStatus::Interrupted)
+      std::exit(kInterruptedExit);
   });
 }
 

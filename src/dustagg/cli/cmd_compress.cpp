@@ -1,250 +1,48 @@
-// `dustagg compress`: squeeze an aggregate by its own periodic images (PHYSICS.md 6), writing the
-// cell at each requested filling factor, a CSV log, a progress line, and checkpoints to resume.
+// `dustagg compress`: squeeze an aggregate by its own periodic images (PHYSICS.md 6); the work is
+// the compress stage (tasks/compress_stage.cpp).
 #include <fmt/core.h>
-#include <fmt/ranges.h>
 
-#include <algorithm>
-#include <chrono>
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <optional>
+#include <cstdlib>
 #include <memory>
-#include <sstream>
 
-#include "dustagg/build/compress.hpp"
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
 #include "dustagg/cli/device_option.hpp"
-#include "dustagg/cli/prepare_common.hpp"
-#include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
-
-namespace fs = std::filesystem;
+#include "dustagg/tasks/run_stage.hpp"
 
 namespace dustagg::cli {
 
-namespace {
-
-constexpr const char* kCsvHeader =
-    "step,t_tc,t_s,phi,L_r1,L_m,pressure_Pa,pressure_contacts_Pa,P_comp_Pa,mean_coordination,contacts,"
-    "E_kin_J,E_elastic_J,E_dis_damp_J,E_dis_total_J,wall_s";
-
-std::string csv_row(const CompressRow& r, const MaterialConstants& c, double wall_s) {
-  const double pcomp = compressive_strength(r.phi, c.E_roll_J, c.r1 * c.delta_c_m);
-  return fmt::format("{},{:.6f},{:.6e},{:.8f},{:.6f},{:.6e},{:.6e},{:.6e},{:.6e},{:.5f},{},{:.6e},{:.6e},{:.6e},{:.6e},{:.1f}",
-                     r.step, r.time, r.time * c.t_c_s, r.phi, r.L / c.r1, r.L * c.delta_c_m,
-                     r.pressure * c.stress_unit_Pa, r.pressure_contacts * c.stress_unit_Pa, pcomp,
-                     r.mean_coordination, r.contacts, r.kinetic * c.E_unit_J, r.elastic * c.E_unit_J,
-                     r.dissipated_damp * c.E_unit_J, r.dissipated_total * c.E_unit_J, wall_s);
-}
-
-// "0.4" -> "PREFIX_phi0.4.agg": the shortest name that round-trips the requested value.
-std::string snapshot_name(const std::string& prefix, double phi) { return fmt::format("{}_phi{}.agg", prefix, phi); }
-
-// On resume keeps the log rows before the checkpoint's time (later ones are recomputed).
-void truncate_log(const std::string& path, double t_max) {
-  std::ifstream in(path);
-  if (!in) return;
-  std::string line, kept;
-  while (std::getline(in, line)) {
-    std::istringstream ss(line);
-    std::string step, t;
-    std::getline(ss, step, ',');
-    std::getline(ss, t, ',');
-    char* end = nullptr;
-    const double tv = std::strtod(t.c_str(), &end);
-    if (end == t.c_str() || tv < t_max - 1e-6) kept += line + "\n";  // the resumed run re-emits t_max
-  }
-  in.close();
-  std::ofstream(path, std::ios::trunc) << kept;
-}
-
-}  // namespace
-
 void add_compress_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("compress", "compress an aggregate with moving periodic boundaries");
-  struct Args {
-    std::string in, prefix;
-    std::vector<double> phi;
-    double rate = kDefaultStrainRate, damping = 0.01, dt = 0.1, log_every = 100, hold = 0, checkpoint_min = 30;
-    bool no_fast = false, force = false;
-    int threads = 0;
-  };
+  struct Args { CompressRequest req; int threads = 0; };
   auto a = std::make_shared<Args>();
-  cmd->add_option("input", a->in, "aggregate (.agg) to compress (the same command after an interruption resumes), or a cell to continue")->required();
-  cmd->add_option("--phi", a->phi, "target filling factors, comma separated (e.g. 0.4,0.45,0.5)")->required()->delimiter(',');
-  cmd->add_option("--strain-rate", a->rate, "C_v in 1/t_c; see docs/preparation.md")->capture_default_str();
-  cmd->add_option("--damping", a->damping, "k_n of the relaxation damping (PHYSICS.md 4)")->capture_default_str();
-  cmd->add_option("--dt", a->dt, "time step, t_c")->capture_default_str();
-  cmd->add_option("--log-every", a->log_every, "t_c between CSV rows")->capture_default_str();
-  cmd->add_option("--hold", a->hold, "t_c held at fixed L at each target before writing it")->capture_default_str();
-  cmd->add_option("--checkpoint-every", a->checkpoint_min, "wall minutes between checkpoints (0: none)")->capture_default_str();
-  cmd->add_flag("--no-fast-approach", a->no_fast, "run the dynamics from L0 instead of jumping to the first image contact");
-  cmd->add_flag("--force", a->force, "start over, discarding a checkpoint (PREFIX.checkpoint) of this or another run");
+  cmd->add_option("input", a->req.input, "aggregate (.agg) to compress (the same command after an interruption resumes), or a cell to continue")->required();
+  cmd->add_option("--phi", a->req.targets, "target filling factors, comma separated (e.g. 0.4,0.45,0.5)")->required()->delimiter(',');
+  cmd->add_option("--strain-rate", a->req.strain_rate, "C_v in 1/t_c; see docs/preparation.md")->capture_default_str();
+  cmd->add_option("--damping", a->req.damping, "k_n of the relaxation damping (PHYSICS.md 4)")->capture_default_str();
+  cmd->add_option("--dt", a->req.dt, "time step, t_c")->capture_default_str();
+  cmd->add_option("--log-every", a->req.log_every, "t_c between CSV rows")->capture_default_str();
+  cmd->add_option("--hold", a->req.hold, "t_c held at fixed L at each target before writing it")->capture_default_str();
+  cmd->add_option("--checkpoint-every", a->req.checkpoint_min, "wall minutes between checkpoints (0: none)")->capture_default_str();
+  cmd->add_flag("--no-fast-approach", a->req.no_fast_approach, "run the dynamics from L0 instead of jumping to the first image contact");
+  cmd->add_flag("--force", a->req.force, "start over, discarding a checkpoint (PREFIX.checkpoint) of this or another run");
   cmd->add_option("--threads", a->threads, "OpenMP threads");
   add_cpu_only_device_option(cmd, "compress");
-  cmd->add_option("-o,--output", a->prefix, "output prefix: PREFIX_phi<F>.agg per target and PREFIX.csv")->required();
+  cmd->add_option("-o,--output", a->req.output_prefix, "output prefix: PREFIX_phi<F>.agg per target and PREFIX.csv")->required();
   cmd->callback([a] {
-    for (double p : a->phi) {
+    for (double p : a->req.targets) {
       require_finite(p, "--phi");
       if (!(p > 0 && p < 0.74)) throw InputError("--phi", fmt::format("filling factor {} outside (0, 0.74)", p));
     }
-    require_positive(a->rate, "--strain-rate");
-    require_time_step(a->dt, "--dt");
-    require_positive(a->log_every, "--log-every");
-    require_finite(a->damping, "--damping");
-    require_finite(a->hold, "--hold");
-    if (a->damping < 0 || a->hold < 0) throw InputError("--damping/--hold", "must not be negative");
+    require_positive(a->req.strain_rate, "--strain-rate");
+    require_time_step(a->req.dt, "--dt");
+    require_positive(a->req.log_every, "--log-every");
+    require_finite(a->req.damping, "--damping");
+    require_finite(a->req.hold, "--hold");
+    if (a->req.damping < 0 || a->req.hold < 0) throw InputError("--damping/--hold", "must not be negative");
     set_threads(a->threads);
-    AggregateFile f = read_input(a->in);
-    const MaterialConstants c = derive_constants(f.material);
-    const std::size_t n = f.agg.size();
-    if (n < 2) throw InputError(a->in, "needs at least two monomers to compress");
-    std::sort(a->phi.begin(), a->phi.end());
-
-    double t0 = 0, wall0 = 0;  // clock and wall time of the run a checkpoint continues
-    int64_t step0 = 0;
-    // A cell written by an older dustagg's periodic checkpoint (PREFIX_checkpoint.agg) or any
-    // cell continues from its own state (not bit for bit); an open aggregate starts a run that
-    // checkpoints to PREFIX.checkpoint and resumes from it bit for bit.
-    const bool from_cell = f.agg.box.periodic;
-    const std::string ckpt = a->prefix + ".checkpoint";
-    const std::string log_path = a->prefix + ".csv", part = log_path + ".part";
-    if (a->force) remove_checkpoint(ckpt);
-    const nlohmann::json identity = {{"input", a->in}, {"input_xxh64", file_xxh64(a->in)}, {"targets", a->phi},
-                                     {"strain_rate_per_tc", a->rate}, {"damping_kn", a->damping}, {"dt_tc", a->dt},
-                                     {"log_every_tc", a->log_every}, {"hold_tc", a->hold}, {"no_fast_approach", a->no_fast}};
-    std::optional<Checkpoint> ck;
-    if (!from_cell) ck = find_checkpoint(ckpt, "compress", identity);
-    if (ck) {
-      const auto bytes = ck->run.value("log_bytes", uint64_t{0});
-      std::error_code ec;
-      if (!fs::exists(part, ec) || fs::file_size(part, ec) < bytes) {
-        fmt::print(stderr, "dustagg: warning: {}: shorter than its checkpoint {} expects; starting over\n", part, ckpt);
-        ck.reset();
-      } else {
-        fs::resize_file(part, bytes);  // rows after the checkpoint are written again
-      }
-    }
-    Aggregate cell;
-    if (from_cell) {
-      t0 = f.properties.value("time_tc", 0.0);
-      step0 = f.properties.value("step", int64_t{0});
-      wall0 = f.properties.value("wall_s", 0.0);
-      cell = std::move(f.agg);
-    } else if (!ck) {
-      cell = make_initial_cell(f.agg, c.r1);
-    }
-    nlohmann::json params;
-    if (ck) {
-      params = ck->run.at("parameters");
-      wall0 = ck->run.value("wall_s", 0.0);
-    } else {
-      const double phi_now = cell_filling_factor(n, cell.box.L, c.r1);
-      // A checkpoint continues the same run: the targets it has already passed were written then.
-      if (from_cell && f.properties.value("checkpoint", false))
-        std::erase_if(a->phi, [&](double p) { return p <= phi_now * (1 + 1e-12); });
-      if (a->phi.empty()) throw InputError("--phi", "every target lies below the checkpoint's filling factor");
-      for (double p : a->phi)
-        if (!(p > phi_now))
-          throw InputError("--phi", fmt::format("target {} is not above the input's filling factor {:.4g}", p, phi_now));
-      params = {{"targets", a->phi}, {"strain_rate_per_tc", a->rate}, {"damping_kn", a->damping},
-                {"dt_tc", a->dt}, {"hold_tc", a->hold}, {"fast_approach", !from_cell && !a->no_fast},
-                {"L0_r1", cell.box.L / c.r1}, {"phi0", phi_now}, {"input", a->in}};
-    }
-
-    CompressOptions opt;
-    opt.targets = a->phi;
-    opt.strain_rate = a->rate;
-    opt.damping = a->damping;
-    opt.dt = a->dt;
-    opt.fast_approach = !from_cell && !a->no_fast;
-    opt.log_every = a->log_every;
-    opt.hold_time = a->hold;
-    if (from_cell) truncate_log(part, t0);
-    const bool fresh_log = !(from_cell || ck) || !std::ifstream(part).good();
-    std::ofstream log(part, fresh_log ? std::ios::trunc : std::ios::app);
-    if (!log) throw InputError(part, "cannot open the log for writing");
-    if (fresh_log) log << kCsvHeader << "\n";
-
-    ProgressLine line("compress");
-    auto last_ckpt = std::chrono::steady_clock::now();
-    auto cell_file = [&](const System& sys, double phi) {
-      AggregateFile out;
-      out.agg = extract_aggregate(sys);
-      out.material = f.material;
-      out.kind = "periodic_cell";
-      out.provenance = f.provenance;
-      add_provenance(out, "compress", params);
-      const double P = sys.virial_pressure() * c.stress_unit_Pa;
-      out.properties = {{"builder", "compress"}, {"phi", phi}, {"L_r1", sys.box().L / c.r1}, {"time_tc", sys.time()},
-                        {"step", sys.step_count()}, {"wall_s", wall0 + line.elapsed_s()}, {"strain_rate_per_tc", a->rate}, {"pressure_Pa", P},
-                        {"P_comp_Pa", compressive_strength(phi, c.E_roll_J, c.r1 * c.delta_c_m)},
-                        {"mean_coordination", 2.0 * sys.contacts().size() / static_cast<double>(n)},
-                        {"source", f.properties}};
-      return out;
-    };
-    CompressCallbacks cb;
-    cb.log = [&](const CompressRow& r) { log << csv_row(r, c, wall0 + line.elapsed_s()) << "\n"; };
-    cb.progress = [&](const CompressProgress& p) {
-      const double wall = line.elapsed_s();
-      const double eta = p.time_done > 0 ? p.remaining_time * wall / p.time_done : -1;
-      line.update(fmt::format("phi {:.4f} -> {}, L {:.2f} r1, t {:.4g} t_c, {} elapsed, ETA {}", p.phi, a->phi.back(),
-                              p.L / c.r1, p.time, format_duration(wall), format_duration(eta)));
-    };
-    const std::atomic<bool>& stop = stop_on_signals();
-    cb.stop = [&] { return stop.load(); };
-    double t_stop = 0;
-    cb.checkpoint = [&](const System& sys, const CompressCursor& cur, bool stopping) {
-      const auto now = std::chrono::steady_clock::now();
-      if (!stopping && (!(a->checkpoint_min > 0) || std::chrono::duration<double>(now - last_ckpt).count() < 60 * a->checkpoint_min))
-        return;
-      last_ckpt = now;
-      log.flush();
-      if (!log) throw InputError(part, "write failed (disk full?)");
-      const nlohmann::json run = {{"next", cur.next}, {"L_start", cur.L_start}, {"k", cur.k}, {"held", cur.held},
-                                  {"wall_s", wall0 + line.elapsed_s()}, {"log_bytes", fs::file_size(part)},
-                                  {"parameters", params}};
-      write_checkpoint(ckpt, "compress", identity, run, sys);
-      if (stopping) t_stop = sys.time();
-    };
-    double t_end = t0;
-    cb.snapshot = [&](double phi, const System& sys) {
-      t_end = sys.time();
-      const std::string path = snapshot_name(a->prefix, phi);
-      write_aggregate_file(path, cell_file(sys, phi));
-      line.update(fmt::format("phi {} reached at t {:.4g} t_c: {} contacts, mean coordination {:.3f} (Arakawa {:.3f}) -> {}",
-                              phi, sys.time(), sys.contacts().size(), 2.0 * sys.contacts().size() / n,
-                              arakawa_coordination(phi), path), true);
-      line.finish();
-    };
-    StepTimers timers;
-    bool interrupted = false;
-    if (ck) {
-      System& sys = ck->sys;
-      const CompressCursor cur{ck->run.at("next").get<std::size_t>(), ck->run.at("L_start").get<double>(),
-                               ck->run.at("k").get<int64_t>(), ck->run.at("held").get<int64_t>()};
-      fmt::print(stderr, "{}\n", resuming_message("the compression", ckpt, fmt::format("t = {:.6g} t_c (step {}, phi {:.4f})",
-                                  sys.time(), sys.step_count(), cell_filling_factor(n, sys.box().L, c.r1))));
-      t_end = sys.time();
-      timers = continue_compression(sys, opt, cb, cur, &interrupted);
-    } else {
-      timers = compress_cell(std::move(cell), ContactParams::from(c), opt, cb, t0, step0, &interrupted);
-    }
-    line.finish();
-    log.close();
-    if (!log) throw InputError(part, "write failed (disk full?)");
-    if (interrupted) {
-      report_interrupted(fmt::format("t = {:.6g} t_c", t_stop));
-      std::exit(kInterruptedExit);
-    }
-    if (std::rename(part.c_str(), log_path.c_str()) != 0) throw InputError(log_path, "cannot rename the finished log into place");
-    remove_checkpoint(ckpt);
-    std::remove((a->prefix + "_checkpoint.agg").c_str());
-    fmt::print("compress: {} monomers to phi {} in {:.4g} t_c ({}); log {}\n", n, fmt::join(a->phi, ","),
-               t_end, format_duration(line.elapsed_s()), log_path);
-    fmt::print(stderr, "{}\n", timing_breakdown(timers));
+    if (run_compress(a->req, stop_on_signals()) == RunStatus::Interrupted) std::exit(kInterruptedExit);
   });
 }
 

@@ -6,7 +6,7 @@
 #include "dustagg/build/cpe.hpp"
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
-#include "dustagg/cli/relax_run.hpp"
+#include "dustagg/cli/prepare_common.hpp"
 #include "dustagg/io/input_error.hpp"
 
 namespace dustagg::cli {

@@ -6,7 +6,7 @@
 
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
-#include "dustagg/cli/relax_run.hpp"
+#include "dustagg/cli/prepare_common.hpp"
 #include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
 
@@ -29,8 +29,9 @@ void add_relax_command(CLI::App& app) {
     const RelaxOptions ro = a->relax.resolve();
     const RelaxCheckpointing ckp{a->out + ".checkpoint",
                                  {{"input", a->in}, {"input_xxh64", file_xxh64(a->in)}, {"relax", relax_options_json(ro)}},
-                                 1800, a->force};
+                                 &stop_on_signals(), 1800, a->force};
     const RelaxReport r = run_relaxation(f.agg, c, ro, "relax", &ckp);
+    if (r.interrupted) std::exit(kInterruptedExit);
     f.properties["relaxation"] = relax_report_json(r);
     add_provenance(f, "relax", relax_options_json(ro));
     write_aggregate_file(a->out, f);

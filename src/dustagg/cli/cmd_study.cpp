@@ -15,12 +15,15 @@
 
 #include "dustagg/build/sphere_cut.hpp"
 #include "dustagg/cli/commands.hpp"
+#include "dustagg/cli/common.hpp"
 #include "dustagg/io/atomic_file.hpp"
 #include "dustagg/io/input_error.hpp"
+#include "dustagg/io/manifest.hpp"
 #include "dustagg/study/collect.hpp"
 #include "dustagg/study/runner.hpp"
 #include "dustagg/study/sensitivity.hpp"
 #include "dustagg/study/slurm.hpp"
+#include "dustagg/tasks/run_stage.hpp"
 
 namespace fs = std::filesystem;
 
@@ -56,14 +59,21 @@ void validate_grid(const StudySpec& s, const std::string& file) {
   }
 }
 
+// The resolved study as DIR/study.json records it.
+std::string resolved_study(const StudySpec& spec) { return study_json(spec).dump(2) + "\n"; }
+bool directory_holds(const std::string& dir, const StudySpec& spec) {
+  const fs::path recorded = fs::path(dir) / "study.json";
+  return fs::exists(recorded) && read_text(recorded.string()) == resolved_study(spec);
+}
+
 // Creates or checks the study directory: it must hold this study (same resolved spec) or nothing.
 StudySpec prepare_directory(const std::string& file, const std::string& dir, bool force) {
   const StudySpec spec = read_study_file(file);
   validate_grid(spec, file);
   for (const StudyVariant& v : spec.variants) validate_grid(v.spec, file + " (variant " + v.name + ")");
-  const std::string resolved = study_json(spec).dump(2) + "\n";
+  const std::string resolved = resolved_study(spec);
   const fs::path recorded = fs::path(dir) / "study.json";
-  if (fs::exists(recorded) && read_text(recorded.string()) != resolved && !force)
+  if (fs::exists(recorded) && !directory_holds(dir, spec) && !force)
     throw InputError(dir, "holds a different study (its study.json differs from " + file +
                               "); use another directory, or --force to reuse the finished tasks that still match");
   fs::create_directories(fs::path(dir) / "prep");
@@ -78,10 +88,54 @@ StudySpec prepare_directory(const std::string& file, const std::string& dir, boo
   return spec;
 }
 
+std::string recorded_study_file(const std::string& dir) { return (fs::path(dir) / "study.toml").string(); }
+
 StudySpec recorded_spec(const std::string& dir) {
-  const fs::path p = fs::path(dir) / "study.toml";
+  const std::string p = recorded_study_file(dir);
   if (!fs::exists(p)) throw InputError(dir, "is not a study directory (no study.toml): run `dustagg study run` first");
-  return read_study_file(p.string());
+  return read_study_file(p);
+}
+
+// How the runner launches a task of the study recorded in DIR: `dustagg study task DIR/study.toml
+// -o DIR --id ID`, with DIR as the planner was given it (its tasks' paths start with it).
+RunnerOptions runner_options(const std::string& dir) {
+  RunnerOptions opt;
+  opt.program = self_executable();
+  opt.study_file = recorded_study_file(dir);
+  opt.study_dir = dir;
+  opt.log_dir = (fs::path(dir) / "logs").string();
+  return opt;
+}
+
+// `study task --id`: one task of a prepared study, run in this process by its stage's library
+// call (the runner gave this process its log, its thread share and its signals).
+void run_task_here(const std::string& file, const std::string& dir, const std::string& id) {
+  const StudySpec spec = read_study_file(file);
+  // The task must be the one its runner planned: the study DIR records.
+  if (!directory_holds(dir, spec))
+    throw InputError(dir, "does not hold the study of " + file + " (no study.json, or a different one): prepare it with "
+                              "`dustagg study run` (or give the study file it was prepared from)");
+  const auto tasks = plan_study(spec, dir);
+  const StudyTask* t = find_task(tasks, id);
+  if (!t) throw InputError("--id", fmt::format("study {} has no task '{}' now (a task's id is its log's name, logs/ID.log)", spec.name, id));
+  set_threads(0);
+  const std::string program = self_executable();
+  std::vector<std::string> argv_s{program};
+  const auto args = request_args(t->request);
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  // What ran, first in the log: enough to rerun the task by hand.
+  fmt::print("task {}: {}\n  the same as: {}\n", t->id, request_json(t->request).dump(), shell_command(program, args));
+  std::fflush(stdout);
+  // Outputs record the command of their stage (provenance "command"): the equivalent one above.
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  set_command_line(static_cast<int>(argv.size()), argv.data());
+  if (task_done(*t)) {
+    fmt::print("{}: already done ({})\n", t->id, t->done_file);
+    return;
+  }
+  if (run_stage(t->request, stop_on_signals()) == RunStatus::Interrupted) std::exit(kInterruptedExit);
+  if (!task_done(*t)) throw std::runtime_error(fmt::format("task {} finished without writing {}", t->id, t->done_file));
 }
 
 void print_collect(const CollectReport& r, const std::string& dir) {
@@ -127,10 +181,8 @@ void add_study_command(CLI::App& app) {
     if (rank == 0) spec = prepare_directory(ra->file, ra->dir, ra->force);
     if (ra->mpi) MPI_Barrier(MPI_COMM_WORLD);
     if (rank != 0) spec = recorded_spec(ra->dir);
-    RunnerOptions opt;
+    RunnerOptions opt = runner_options(ra->dir);
     opt.jobs = ra->jobs;
-    opt.program = self_executable();
-    opt.log_dir = (fs::path(ra->dir) / "logs").string();
     opt.progress = !ra->quiet && rank == 0;
     // Without SA_RESTART, so that the runner's waitpid returns on the signal and passes it on to
     // the running tasks at once (`kill PID` reaches only this process, not its tasks).
@@ -172,24 +224,32 @@ void add_study_command(CLI::App& app) {
     print_collect(collect_study(spec, ra->dir), ra->dir);
   });
 
-  struct TaskArgs { std::string file, dir, stage; long index = -1; };
+  struct TaskArgs { std::string file, dir, id, stage; long index = -1; };
   auto ta = std::make_shared<TaskArgs>();
-  auto* task = study->add_subcommand("task", "run one task of a study (the Slurm array entry point)");
+  auto* task = study->add_subcommand("task", "run one task of a study (the runner's and the Slurm arrays' entry point)");
   task->add_option("STUDY", ta->file, "study file (TOML)")->required()->check(CLI::ExistingFile);
   task->add_option("-o,--output", ta->dir, "study directory")->required();
-  task->add_option("--stage", ta->stage, "bcca, compress, sphere or collide")->required();
-  task->add_option("--index", ta->index, "index of the task within its stage")->required();
+  auto* id = task->add_option("--id", ta->id, "the task's id (its log's name): run it here, output on stdout and stderr");
+  auto* stage = task->add_option("--stage", ta->stage, "with --index: bcca, compress, sphere or collide");
+  auto* index = task->add_option("--index", ta->index, "index of the task within its stage (a grid study; the Slurm arrays): "
+                                                       "run it as `study run` would, its output in logs/ID.log");
+  stage->needs(index);
+  index->needs(stage);
+  id->excludes(stage);
+  id->excludes(index);
   task->callback([ta] {
+    if (!ta->id.empty()) return run_task_here(ta->file, ta->dir, ta->id);
+    if (ta->stage.empty()) throw InputError("study task", "give --id ID, or --stage and --index");
     const StudySpec spec = prepare_directory(ta->file, ta->dir, false);
+    // A search's plan grows between rounds, so a position within a stage names different tasks.
+    if (spec.grid_mode == "search")
+      throw InputError("--index", "a threshold search's tasks are named by --id (their positions change between rounds)");
     const auto tasks = plan_study(spec, ta->dir);
     const auto ids = tasks_of_stage(tasks, stage_from_string(ta->stage));
     if (ta->index < 0 || static_cast<std::size_t>(ta->index) >= ids.size())
       throw InputError("--index", fmt::format("stage {} has tasks 0..{}", ta->stage, static_cast<long>(ids.size()) - 1));
-    RunnerOptions opt;
-    opt.program = self_executable();
-    opt.log_dir = (fs::path(ta->dir) / "logs").string();
     const StudyTask& t = tasks[ids[static_cast<std::size_t>(ta->index)]];
-    const int rc = run_task_now(t, opt);
+    const int rc = run_task_now(t, runner_options(ta->dir));
     fmt::print("{}: {}\n", t.id, rc == 0 ? "done" : fmt::format("failed (exit {}), see logs/{}.log", rc, t.id));
     if (rc != 0) std::exit(rc);
   });

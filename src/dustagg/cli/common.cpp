@@ -8,7 +8,7 @@
 
 #include "dustagg/engine/thread_budget.hpp"
 #include "dustagg/io/input_error.hpp"
-#include "dustagg/io/material_file.hpp"
+#include "dustagg/tasks/requests.hpp"
 
 namespace dustagg::cli {
 
@@ -18,10 +18,7 @@ void MaterialChoice::add_to(CLI::App& cmd) {
   p->excludes(f);
 }
 
-Material MaterialChoice::resolve() const {
-  if (!file.empty()) return read_material_file(file);
-  return material_preset(preset);
-}
+Material MaterialChoice::resolve() const { return MaterialSource{preset, file}.resolve(); }
 
 void require_finite(double x, const std::string& option) {
   if (!std::isfinite(x)) throw InputError(option, "must be a finite number");
@@ -43,27 +40,11 @@ const std::atomic<bool>& stop_on_signals() {
   return g_stop;
 }
 
-void report_interrupted(const std::string& where) {
-  fmt::print(stderr, "\ninterrupted at {}: checkpoint written; rerun the same command to resume\n", where);
-}
-
 void require_time_step(double dt, const std::string& option) {
   require_positive(dt, option);
   if (!(dt >= 1e-6 && dt <= 1)) throw InputError(option, fmt::format("time step {} t_c outside [1e-06, 1] t_c", dt));
 }
 
 void set_threads(int threads) { apply_thread_budget(threads); }
-
-std::string timing_breakdown(const StepTimers& t) {
-  const double total = t.total();
-  auto part = [&](double v) { return fmt::format("{:.3g} s ({:.0f}%)", v, total > 0 ? 100 * v / total : 0.0); };
-  const ThreadBudget& b = current_thread_budget();
-  std::string team = team_policy_description();
-  if (t.team.reductions > 0)
-    team += fmt::format(": fewer threads for {:.3g} s on shared cores ({} time(s))", t.team.reduced_s, t.team.reductions);
-  return fmt::format("time: neighbour {}, contacts {}, integration {}, analysis {}, output {}; {} thread(s) ({}), wait {}, team {}",
-                     part(t.neighbor), part(t.contacts), part(t.integration), part(t.analysis), part(t.output), b.threads,
-                     b.reason, wait_policy_description(), team);
-}
 
 }  // namespace dustagg::cli

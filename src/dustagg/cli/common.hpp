@@ -4,7 +4,7 @@
 #include <atomic>
 #include <string>
 
-#include "dustagg/engine/timers.hpp"
+#include "dustagg/tasks/console.hpp"  // report_interrupted, timing_breakdown
 #include "dustagg/physics/material.hpp"
 
 namespace dustagg::cli {
@@ -27,9 +27,5 @@ void set_threads(int threads);
 // with kInterruptedExit; the same command run again resumes (collide, compress, sphere, relax).
 const std::atomic<bool>& stop_on_signals();
 inline constexpr int kInterruptedExit = 130;
-// "interrupted at ...: checkpoint written; rerun the same command to resume", on stderr.
-void report_interrupted(const std::string& where);
-// "time: neighbour 1.2 s (3%), contacts ..." : where a run's time went (issue 6's breakdown).
-std::string timing_breakdown(const StepTimers& t);
 
 }  // namespace dustagg::cli

@@ -8,34 +8,12 @@
 namespace dustagg::cli {
 
 void RelaxArgs::add_to(CLI::App& cmd) {
-  cmd.add_flag("--relax-fast", fast, "short relaxation for tests (criterion over 10x shorter times)");
-  cmd.add_option("--relax-stable", stable, "t_c the contact count must stay constant (default 1e4)");
-  cmd.add_option("--relax-min", min, "minimum relaxation time, t_c (default 5e3)");
-  cmd.add_option("--relax-max", max, "maximum relaxation time, t_c (default 2e5)");
-  cmd.add_option("--relax-ke", ke, "kinetic energy per monomer at rest, F_c delta_c (default 1e-3; PHYSICS.md A19 suggests 1e-6)");
-  cmd.add_option("--relax-damping", damping, "k_n of the relaxation damping (default 0.01; PHYSICS.md 4, A3)");
-}
-
-RelaxOptions RelaxArgs::resolve() const {
-  RelaxOptions o = fast ? RelaxOptions::fast() : RelaxOptions{};
-  if (stable >= 0) o.stable_time = stable;
-  if (min >= 0) o.min_time = min;
-  if (max >= 0) o.max_time = max;
-  if (ke >= 0) o.ke_per_monomer = ke;
-  if (damping >= 0) o.damping = damping;
-  return o;
-}
-
-nlohmann::json relax_options_json(const RelaxOptions& o) {
-  return {{"damping_kn", o.damping}, {"dt_tc", o.dt}, {"sample_every_tc", o.sample_every},
-          {"stable_time_tc", o.stable_time}, {"ke_per_monomer", o.ke_per_monomer},
-          {"min_time_tc", o.min_time}, {"max_time_tc", o.max_time}};
-}
-
-nlohmann::json relax_report_json(const RelaxReport& r) {
-  return {{"time_tc", r.time}, {"converged", r.converged}, {"monomers_before", r.monomers_before},
-          {"monomers_after", r.monomers_after}, {"contacts_before", r.contacts_before},
-          {"contacts_after", r.contacts_after}, {"ke_per_monomer_at_stop", r.ke_per_monomer}};
+  cmd.add_flag("--relax-fast", choice.fast, "short relaxation for tests (criterion over 10x shorter times)");
+  cmd.add_option("--relax-stable", choice.stable, "t_c the contact count must stay constant (default 1e4)");
+  cmd.add_option("--relax-min", choice.min, "minimum relaxation time, t_c (default 5e3)");
+  cmd.add_option("--relax-max", choice.max, "maximum relaxation time, t_c (default 2e5)");
+  cmd.add_option("--relax-ke", choice.ke, "kinetic energy per monomer at rest, F_c delta_c (default 1e-3; PHYSICS.md A19 suggests 1e-6)");
+  cmd.add_option("--relax-damping", choice.damping, "k_n of the relaxation damping (default 0.01; PHYSICS.md 4, A3)");
 }
 
 nlohmann::json stats_json(const AggregateStats& s, const MaterialConstants& c) {

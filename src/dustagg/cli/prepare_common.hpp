@@ -11,18 +11,17 @@
 #include "dustagg/build/relax.hpp"
 #include "dustagg/io/aggregate_file.hpp"
 #include "dustagg/io/progress_line.hpp"
+#include "dustagg/tasks/relax_run.hpp"
+#include "dustagg/tasks/requests.hpp"
 
 namespace dustagg::cli {
 
 // --relax-* options of PHYSICS.md 6.6 (A19) and --relax-fast for tests.
 struct RelaxArgs {
-  bool fast = false;
-  double stable = -1, min = -1, max = -1, ke = -1, damping = -1;  // < 0: the default (or --relax-fast's)
+  RelaxChoice choice;
   void add_to(CLI::App& cmd);
-  RelaxOptions resolve() const;
+  RelaxOptions resolve() const { return choice.resolve(); }
 };
-nlohmann::json relax_options_json(const RelaxOptions& o);
-nlohmann::json relax_report_json(const RelaxReport& r);
 
 // The progress line (ProgressLine, format_duration) is dustagg/io/progress_line.hpp, shared with collide.
 

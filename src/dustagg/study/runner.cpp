@@ -27,7 +27,7 @@ std::string self_executable() { return fs::read_symlink("/proc/self/exe").string
 
 namespace {
 
-// Starts `program args...` with output to `log`; returns the pid (or -1).
+// Starts the task's process with output to its log; returns the pid (or -1).
 // `share`: the task's threads when several tasks share this node's CPUs (threads 0: the task takes
 // the default of thread_budget.hpp, as a program run by hand would).
 pid_t spawn_task(const StudyTask& t, const RunnerOptions& opt, const ThreadBudget& share) {
@@ -38,8 +38,7 @@ pid_t spawn_task(const StudyTask& t, const RunnerOptions& opt, const ThreadBudge
   posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  std::vector<std::string> argv_s{opt.program};
-  argv_s.insert(argv_s.end(), t.args.begin(), t.args.end());
+  std::vector<std::string> argv_s{opt.program, "study", "task", opt.study_file, "-o", opt.study_dir, "--id", t.id};
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
   argv.push_back(nullptr);

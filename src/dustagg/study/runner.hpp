@@ -1,7 +1,9 @@
 #pragma once
 // Runs a study's missing tasks: a local pool of N workers, or an MPI task farm in which rank 0
-// hands tasks to the other ranks. Each task is one dustagg process with its own log file; a
-// finished task is never run again, an interrupted one resumes (its command checkpoints).
+// hands tasks to the other ranks. Each task is one process, `dustagg study task STUDY -o DIR --id
+// ID`, with its own log file (crash isolation, its own checkpoints, its share of the threads); that
+// process plans the same study and runs the task's request in-process (cmd_study.cpp). A finished
+// task is never run again, an interrupted one resumes (its stage checkpoints).
 #include <atomic>
 #include <string>
 #include <vector>
@@ -12,7 +14,9 @@ namespace dustagg {
 
 struct RunnerOptions {
   int jobs = 1;
-  std::string program;   // the dustagg executable
+  std::string program;     // the dustagg executable
+  std::string study_file;  // the study the tasks were planned from (DIR/study.toml)
+  std::string study_dir;   // DIR, as the planner was given it (the tasks' paths start with it)
   std::string log_dir;
   bool progress = true;
 };
@@ -28,7 +32,7 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
 // Call from every rank after MPI_Init; rank 0 schedules, the others execute.
 RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop);
 
-// Runs one task in the foreground (the Slurm array entry point); returns the exit status.
+// Runs one task as the runner does, waiting for it (the Slurm array entry point); returns the exit status.
 int run_task_now(const StudyTask& task, const RunnerOptions& opt);
 
 // The path of the running executable (for launching tasks).

@@ -84,8 +84,8 @@ class TaskList {
  public:
   std::size_t add(StudyTask t) {
     if (const auto it = by_output_.find(t.done_file); it != by_output_.end()) {
-      if (t_[it->second].args != t.args)
-        throw std::logic_error("study planner: two tasks write " + t.done_file + " with different commands");
+      if (request_json(t_[it->second].request) != request_json(t.request))
+        throw std::logic_error("study planner: two tasks write " + t.done_file + " with different requests");
       return it->second;
     }
     by_output_[t.done_file] = t_.size();
@@ -107,12 +107,6 @@ class Planner {
   Planner(const StudySpec& s, const Layout& l, TaskList& t) : s_(s), l_(l), t_(t) {}
 
   void add_preparation() {
-    const std::string& mat = l_.material;
-    std::string phis;
-    for (double phi : s_.filling_factors) {
-      if (!phis.empty()) phis += ',';
-      phis += phi_tag(phi);
-    }
     bcca_of_.assign(s_.samples + 1, 0);
     compress_of_.assign(s_.samples + 1, 0);
     for (int k = 1; k <= s_.samples; ++k) {
@@ -122,8 +116,12 @@ class Planner {
       b.sample = k;
       b.variant = owner(VariantShares::Bcca);
       b.done_file = (l_.bcca_dir / fmt::format("bcca_s{}.agg", k)).string();
-      b.args = {"bcca", "--file", mat, "--monomers", std::to_string(s_.bcca_monomers), "--seed",
-                std::to_string(mix(s_.seed, 1000 + k)), "-o", b.done_file};
+      BccaRequest r;
+      r.material.file = l_.material;
+      r.monomers = static_cast<std::size_t>(s_.bcca_monomers);
+      r.seed = mix(s_.seed, 1000 + k);
+      r.output = b.done_file;
+      b.request = r;
       bcca_of_[k] = t_.add(b);
     }
     for (int k = 1; k <= s_.samples; ++k) {
@@ -135,9 +133,13 @@ class Planner {
       const std::string prefix = (l_.cell_dir / fmt::format("cell_s{}", k)).string();
       // The last (largest) target is written last, so its existence means the pass finished.
       c.done_file = fmt::format("{}_phi{}.agg", prefix, phi_tag(s_.filling_factors.back()));
-      c.args = {"compress", t_[bcca_of_[k]].done_file, "--phi", phis, "--strain-rate", fmt::format("{}", s_.strain_rate),
-                "-o", prefix};
-      if (s_.damping > 0) { c.args.push_back("--damping"); c.args.push_back(fmt::format("{}", s_.damping)); }
+      CompressRequest r;
+      r.input = t_[bcca_of_[k]].done_file;
+      r.targets = s_.filling_factors;
+      r.strain_rate = s_.strain_rate;
+      if (s_.damping > 0) r.damping = s_.damping;
+      r.output_prefix = prefix;
+      c.request = r;
       c.deps = {bcca_of_[k]};
       compress_of_[k] = t_.add(c);
     }
@@ -153,14 +155,17 @@ class Planner {
     sp.variant = owner(VariantShares::Spheres);
     sp.phi = phi; sp.radius_r1 = R; sp.sample = k;
     sp.done_file = (l_.sphere_dir / (name + ".agg")).string();
-    const std::string cell = (l_.cell_dir / fmt::format("cell_s{}_phi{}.agg", k, phi_tag(phi))).string();
-    sp.args = {"sphere", cell, "--radius", fmt::format("{}", R), "--seed",
-               std::to_string(mix(s_.seed, static_cast<uint64_t>(phi * 1e4) * 100000 + tenths(R) * 10 + k)), "-o",
-               sp.done_file};
-    if (s_.relax_fast) sp.args.push_back("--relax-fast");
-    if (s_.relax_ke > 0) { sp.args.push_back("--relax-ke"); sp.args.push_back(fmt::format("{}", s_.relax_ke)); }
-    if (s_.relax_stable > 0) { sp.args.push_back("--relax-stable"); sp.args.push_back(fmt::format("{}", s_.relax_stable)); }
-    if (s_.damping > 0) { sp.args.push_back("--relax-damping"); sp.args.push_back(fmt::format("{}", s_.damping)); }
+    SphereRequest r;
+    r.cell = (l_.cell_dir / fmt::format("cell_s{}_phi{}.agg", k, phi_tag(phi))).string();
+    r.radius_r1 = R;
+    r.seed = mix(s_.seed, static_cast<uint64_t>(phi * 1e4) * 100000 + tenths(R) * 10 + k);
+    r.output = sp.done_file;
+    // The study's unset values (<= 0) leave the stage's defaults, as an absent option does.
+    r.relax.fast = s_.relax_fast;
+    if (s_.relax_ke > 0) r.relax.ke = s_.relax_ke;
+    if (s_.relax_stable > 0) r.relax.stable = s_.relax_stable;
+    if (s_.damping > 0) r.relax.damping = s_.damping;
+    sp.request = r;
     sp.deps = {compress_of_[k]};
     sphere_of_[key] = t_.add(sp);
     return sphere_of_[key];
@@ -177,12 +182,17 @@ class Planner {
     const std::string run = (l_.run_dir / name).string();
     c.done_file = (fs::path(run) / "summary.json").string();
     // The orientation seed is per (phi, R, sample) and shared by all velocities (PHYSICS.md 7).
-    c.args = {"collide", sp.done_file, "--velocity", fmt::format("{}", v), "--seed",
-              std::to_string(mix(s_.seed, 7 + static_cast<uint64_t>(sp.phi * 1e4) * 1000 +
-                                              static_cast<uint64_t>(sp.radius_r1) * 10 + sp.sample)),
-              "--dt", fmt::format("{}", s_.dt), "--end-coefficient", fmt::format("{}", s_.end_coefficient),
-              "--early-end", s_.early_end, "-q", "-o", run};
-    if (s_.snapshot_every > 0) { c.args.push_back("--snapshot-every"); c.args.push_back(std::to_string(s_.snapshot_every)); }
+    CollideRequest r;
+    r.a = sp.done_file;
+    r.output = run;
+    r.cfg.v_imp_m_s = v;
+    r.cfg.seed = mix(s_.seed, 7 + static_cast<uint64_t>(sp.phi * 1e4) * 1000 + static_cast<uint64_t>(sp.radius_r1) * 10 + sp.sample);
+    r.cfg.dt = s_.dt;
+    r.cfg.end_coefficient = s_.end_coefficient;
+    r.cfg.early_end = early_end_from_string(s_.early_end);  // checked when the study file was read
+    r.cfg.progress = false;
+    if (s_.snapshot_every > 0) r.cfg.snapshot_every = s_.snapshot_every;
+    c.request = r;
     c.deps = {si};
     last_collision_ = t_.add(c);
   }
@@ -276,6 +286,12 @@ std::vector<StudyTask> plan_one_study(const StudySpec& s, const std::string& dir
 }
 
 bool task_done(const StudyTask& t) { return fs::exists(t.done_file); }
+
+const StudyTask* find_task(const std::vector<StudyTask>& tasks, const std::string& id) {
+  for (const auto& t : tasks)
+    if (t.id == id) return &t;
+  return nullptr;
+}
 
 std::vector<std::size_t> tasks_of_stage(const std::vector<StudyTask>& tasks, Stage s) {
   std::vector<std::size_t> out;

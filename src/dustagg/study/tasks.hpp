@@ -1,7 +1,8 @@
 #pragma once
-// A study as a list of tasks, each one dustagg command with its outputs: the BCCA samples, their
-// compression, the cut and relaxed spheres, and every collision. A task is done when its final
-// output exists (every command writes atomically), so rerunning a study skips what is finished.
+// A study as a list of tasks, each one stage's typed request (tasks/requests.hpp) with its outputs:
+// the BCCA samples, their compression, the cut and relaxed spheres, and every collision. A task is
+// done when its final output exists (every stage writes atomically), so rerunning a study skips
+// what is finished.
 // A threshold search ([grid] mode = "search") is planned from the results so far: the finished
 // cells of each (phi, v) column and the next one its search asks for (study/search.hpp), so a
 // study is run in rounds until a plan has nothing left to do.
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "dustagg/study/study_file.hpp"
+#include "dustagg/tasks/requests.hpp"
 
 namespace dustagg {
 
@@ -19,7 +21,7 @@ Stage stage_from_string(const std::string& s);
 struct StudyTask {
   std::string id;                   // unique, also the log file name
   Stage stage;
-  std::vector<std::string> args;    // dustagg arguments (without the program name)
+  StageRequest request;             // what the task runs (tasks/run_stage.hpp run_stage)
   std::string done_file;            // exists <=> the task is finished
   std::vector<std::size_t> deps;    // indices of tasks that must finish first
   // Grid coordinates (collisions and spheres), for collect and the report.
@@ -34,6 +36,9 @@ std::vector<StudyTask> plan_study(const StudySpec& spec, const std::string& dir)
 // The tasks of one study: the baseline ("") or the named variant (its shared tasks included).
 std::vector<StudyTask> plan_one_study(const StudySpec& spec, const std::string& dir, const std::string& variant);
 bool task_done(const StudyTask& t);
+// The task called `id`, or nullptr. Ids name the same task in every plan of a study, also as a
+// threshold search's plan grows between rounds (positions within a stage do not).
+const StudyTask* find_task(const std::vector<StudyTask>& tasks, const std::string& id);
 std::vector<std::size_t> tasks_of_stage(const std::vector<StudyTask>& tasks, Stage s);
 
 // File names shared by the planner, collect and the report.

@@ -1,15 +1,15 @@
-#include "dustagg/cli/relax_run.hpp"
+#include "dustagg/tasks/relax_run.hpp"
 
 #include <fmt/core.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <optional>
 
-#include "dustagg/cli/common.hpp"
 #include "dustagg/io/checkpoint_file.hpp"
+#include "dustagg/io/progress_line.hpp"
+#include "dustagg/tasks/console.hpp"
 
-namespace dustagg::cli {
+namespace dustagg {
 
 RelaxReport run_relaxation(Aggregate& agg, const MaterialConstants& c, const RelaxOptions& opt, const std::string& name,
                            const RelaxCheckpointing* ckp) {
@@ -27,8 +27,7 @@ RelaxReport run_relaxation(Aggregate& agg, const MaterialConstants& c, const Rel
       fmt::print(stderr, "{}\n", resuming_message("the relaxation", ckp->path,
                                                   fmt::format("t = {:.6g} t_c (step {})", ck->sys.time(), ck->sys.step_count())));
     }
-    const std::atomic<bool>& stop = stop_on_signals();
-    hooks.stop = [&stop] { return stop.load(); };
+    hooks.stop = [stop = ckp->stop] { return stop && stop->load(); };
     hooks.checkpoint = [&](const System& sys, const RelaxCursor& cur, bool stopping) {
       const auto now = std::chrono::steady_clock::now();
       if (!stopping && std::chrono::duration<double>(now - last).count() < ckp->every_s) return;
@@ -47,7 +46,7 @@ RelaxReport run_relaxation(Aggregate& agg, const MaterialConstants& c, const Rel
   line.finish();
   if (r.interrupted) {
     report_interrupted(fmt::format("{} relax step", name));
-    std::exit(kInterruptedExit);
+    return r;
   }
   if (ckp) remove_checkpoint(ckp->path);
   fmt::print(stderr, "{} relax: {:.4g} t_c, {} (contacts {} -> {}, monomers {} -> {}), {:.1f} s\n", name, r.time,
@@ -57,4 +56,16 @@ RelaxReport run_relaxation(Aggregate& agg, const MaterialConstants& c, const Rel
   return r;
 }
 
-}  // namespace dustagg::cli
+nlohmann::json relax_options_json(const RelaxOptions& o) {
+  return {{"damping_kn", o.damping}, {"dt_tc", o.dt}, {"sample_every_tc", o.sample_every},
+          {"stable_time_tc", o.stable_time}, {"ke_per_monomer", o.ke_per_monomer},
+          {"min_time_tc", o.min_time}, {"max_time_tc", o.max_time}};
+}
+
+nlohmann::json relax_report_json(const RelaxReport& r) {
+  return {{"time_tc", r.time}, {"converged", r.converged}, {"monomers_before", r.monomers_before},
+          {"monomers_after", r.monomers_after}, {"contacts_before", r.contacts_before},
+          {"contacts_after", r.contacts_after}, {"ke_per_monomer_at_stop", r.ke_per_monomer}};
+}
+
+}  // namespace dustagg
