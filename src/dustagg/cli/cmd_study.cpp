@@ -118,7 +118,9 @@ void run_task_here(const std::string& file, const std::string& dir, const std::s
   const auto tasks = plan_study(spec, dir);
   const StudyTask* t = find_task(tasks, id);
   if (!t) throw InputError("--id", fmt::format("study {} has no task '{}' now (a task's id is its log's name, logs/ID.log)", spec.name, id));
-  set_threads(0);
+  // Threads as the stage's command sets them: all but bcca take --threads, here 0 (the budget of
+  // engine/thread_budget.hpp, which honours the share the runner put in the environment).
+  if (!std::holds_alternative<BccaRequest>(t->request)) set_threads(0);
   const std::string program = self_executable();
   std::vector<std::string> argv_s{program};
   const auto args = request_args(t->request);
