@@ -3,7 +3,7 @@
 # ladder (nothing above the first rung whose sample mean bounces) and bisects only inside the
 # bracket; every run has early ends on; the results feed collect unchanged (m_v1 or its bounds,
 # particle-steps); a rerun runs nothing; the MPI farm (rounds across ranks) gives the serial
-# results; `study slurm` refuses a search.
+# results; `study slurm` and `study task --index` refuse a search (its tasks are named by --id).
 set -euo pipefail
 bin=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
@@ -55,4 +55,12 @@ set +e
 rc=$?
 set -e
 [[ $rc -eq 2 ]] && grep -q "^dustagg: error: .*mode" "$w/slurm.log" || { echo "study slurm accepted a search (exit $rc)"; exit 1; }
-echo "study search: ladder prefixes, bisection inside the bracket, early ends on, rerun idle, MPI = local, slurm refused"
+# Its tasks are named by id (positions within a stage change as the plan grows between rounds).
+set +e
+"$bin" study task "$w/search.toml" -o "$w/s" --stage collide --index 0 >"$w/task.log" 2>&1
+rc=$?
+set -e
+[[ $rc -eq 2 ]] && grep -q "^dustagg: error: --index: .*--id" "$w/task.log" || { echo "study task --index accepted a search (exit $rc)"; exit 1; }
+"$bin" study task "$w/search.toml" -o "$w/s" --id collide_phi0.5_R4_s1_v2.000 | grep -q "already done" \
+  || { echo "study task --id did not find a finished task of the search"; exit 1; }
+echo "study search: ladder prefixes, bisection inside the bracket, early ends on, rerun idle, MPI = local, slurm and --index refused"

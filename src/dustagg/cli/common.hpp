@@ -4,8 +4,8 @@
 #include <atomic>
 #include <string>
 
-#include "dustagg/tasks/console.hpp"  // report_interrupted, timing_breakdown
 #include "dustagg/physics/material.hpp"
+#include "dustagg/tasks/console.hpp"  // report_interrupted, timing_breakdown
 
 namespace dustagg::cli {
 

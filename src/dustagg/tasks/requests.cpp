@@ -88,7 +88,10 @@ std::vector<std::string> args_of(const CompressRequest& r) {
   const CompressRequest d;
   Args a;
   std::string phis;
-  for (double phi : r.targets) phis += (phis.empty() ? "" : ",") + num(phi);
+  for (double phi : r.targets) {
+    if (!phis.empty()) phis += ',';
+    phis += num(phi);
+  }
   a.add({"compress", r.input, "--phi", phis, "--strain-rate", num(r.strain_rate), "-o", r.output_prefix});
   a.option_if("--damping", r.damping, d.damping);
   a.option_if("--dt", r.dt, d.dt);
@@ -158,7 +161,10 @@ std::vector<std::string> request_args(const StageRequest& r) {
 
 std::string shell_command(const std::string& program, const std::vector<std::string>& args) {
   std::string s = quoted(program);
-  for (const auto& a : args) s += " " + quoted(a);
+  for (const auto& a : args) {
+    s += ' ';
+    s += quoted(a);
+  }
   return s;
 }
 
