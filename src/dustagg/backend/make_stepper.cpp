@@ -30,6 +30,15 @@ std::unique_ptr<Stepper> make_stepper(System&& sys, Device device) {
 #endif
 }
 
+void require_device(Device device) {
+  if (device == Device::cpu) return;
+#if defined(DUSTAGG_HAVE_CUDA)
+  if (const std::string problem = cuda_device_problem(); !problem.empty()) throw InputError("--device gpu", problem);
+#else
+  throw InputError("--device gpu", "this build has no CUDA backend (configure with -DDUSTAGG_CUDA=ON)");
+#endif
+}
+
 StepperFactory stepper_factory(Device device) {
   return [device](System&& sys) {
     try {

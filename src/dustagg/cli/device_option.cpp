@@ -23,11 +23,5 @@ std::shared_ptr<DeviceChoice> add_device_option(CLI::App* cmd) {
   return choice;
 }
 
-void add_cpu_only_device_option(CLI::App* cmd, const std::string& command) {
-  auto choice = std::make_shared<DeviceChoice>();
-  register_option(cmd, choice->name)->each([choice, command](const std::string& v) {
-    if (v == "gpu") throw InputError("--device", "gpu is not wired into " + command + " yet");
-  });
-}
 
 }  // namespace dustagg::cli

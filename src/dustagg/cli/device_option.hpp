@@ -16,8 +16,5 @@ struct DeviceChoice {
 // Adds --device to cmd; the choice is read in the command's callback.
 std::shared_ptr<DeviceChoice> add_device_option(CLI::App* cmd);
 
-// For a command whose driver still steps the CPU System directly: --device is offered, and gpu is
-// refused with a one-line error (exit 2) rather than run on the CPU unasked.
-void add_cpu_only_device_option(CLI::App* cmd, const std::string& command);
 
 }  // namespace dustagg::cli

@@ -480,13 +480,16 @@ CudaStepper::HostState CudaStepper::copy_state(const Stepper& s) {
   return h;
 }
 
-CudaStepper::CudaStepper(const Stepper& source, int adjacency_width)
-    : host_(copy_state(source)), dev_(std::make_unique<Device>()) {
+std::string cuda_device_problem() {
   int devices = 0;
   const cudaError_t e = cudaGetDeviceCount(&devices);
-  if (e != cudaSuccess || devices == 0)
-    throw std::runtime_error(std::string("no CUDA device can be used (") +
-                             (e != cudaSuccess ? cudaGetErrorString(e) : "none found") + ")");
+  if (e == cudaSuccess && devices > 0) return {};
+  return std::string("no CUDA device can be used (") + (e != cudaSuccess ? cudaGetErrorString(e) : "none found") + ")";
+}
+
+CudaStepper::CudaStepper(const Stepper& source, int adjacency_width)
+    : host_(copy_state(source)), dev_(std::make_unique<Device>()) {
+  if (const std::string problem = cuda_device_problem(); !problem.empty()) throw std::runtime_error(problem);
   int current = 0;
   check(cudaGetDevice(&current), "device");
   cudaDeviceProp prop{};

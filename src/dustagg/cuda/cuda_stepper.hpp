@@ -16,6 +16,9 @@
 
 namespace dustagg {
 
+// Why no CUDA device can be used here, or "" when one can.
+std::string cuda_device_problem();
+
 class CudaStepper final : public Stepper {
  public:
   // Adjacency rows start this wide (contacts per monomer); a row that fills is grown and its
