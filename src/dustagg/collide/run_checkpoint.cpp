@@ -52,7 +52,7 @@ void read_legacy_checkpoint(const std::string& path, const nlohmann::json& ident
   const bool ran_to_t_end = as_today.value("stop_when_separated", true) == false;
   as_today.erase("stop_when_separated");
   as_today["early_end"] = to_string(EarlyEnd::Off);
-  if (!ran_to_t_end || as_today != identity)
+  if (!ran_to_t_end || !same_run(as_today, identity))
     throw InputError(path, "is a collision checkpoint of dustagg before named fields (d9820ef or earlier) of a different "
                            "run (other inputs or options; such a run continues only with --early-end off); use --force "
                            "to start over");

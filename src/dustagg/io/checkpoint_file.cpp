@@ -131,6 +131,24 @@ Checkpoint checkpoint_in_memory(const std::string& path, const std::string& driv
                   driver, read_extra, unused);
 }
 
+namespace {
+// An identity without the paths of its checksummed inputs (same_run).
+nlohmann::json without_input_paths(nlohmann::json j) {
+  if (!j.is_object()) return j;
+  for (const char* sum : {"fnv64", "xxh64"})
+    if (j.contains(sum)) j.erase("path");
+  std::vector<std::string> paths;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (j.contains(it.key() + "_xxh64")) paths.push_back(it.key());
+    else *it = without_input_paths(*it);
+  }
+  for (const auto& k : paths) j.erase(k);
+  return j;
+}
+}  // namespace
+
+bool same_run(const nlohmann::json& a, const nlohmann::json& b) { return without_input_paths(a) == without_input_paths(b); }
+
 std::optional<Checkpoint> find_checkpoint(const std::string& path, const std::string& driver, const nlohmann::json& identity,
                                           const std::function<void(const RecordReader&)>& extra) {
   std::string damaged;
@@ -145,13 +163,13 @@ std::optional<Checkpoint> find_checkpoint(const std::string& path, const std::st
     nlohmann::json found_identity;
     try {
       Checkpoint ck = read_one(RecordReader(p, kCheckpointRecord), driver, extra, found_identity);
-      if (ck.identity != identity)
+      if (!same_run(ck.identity, identity))
         throw InputError(p, "is a checkpoint of a different run (other inputs or options); use --force to start over");
       if (!damaged.empty()) fmt::print(stderr, "dustagg: warning: {}; continuing from the previous checkpoint {}\n", damaged, p);
       return ck;
     } catch (const InputError& e) {
       // Another run's checkpoint is the user's to remove; damage is ours to step over.
-      if (!found_identity.is_null() && found_identity != identity) throw;
+      if (!found_identity.is_null() && !same_run(found_identity, identity)) throw;
       if (damaged.empty()) damaged = std::string(e.what()) + " (checkpoint not used)";
       else damaged += std::string("; ") + e.what();
     }

@@ -31,6 +31,11 @@ struct Checkpoint {
 void write_checkpoint(const std::string& path, const std::string& driver, const nlohmann::json& identity,
                       const nlohmann::json& run, const Stepper& sys, const std::vector<ArrayOut>& extra = {});
 
+// Whether two identities name the same run: equal but for the paths of the inputs, which are
+// identified by their checksums (`NAME` beside `NAME_xxh64`, `path` beside `fnv64`/`xxh64`), so
+// that a run continues when its study directory was moved or named by another relative path.
+bool same_run(const nlohmann::json& a, const nlohmann::json& b);
+
 // The checkpoint to resume at PATH (or, when PATH is damaged, PATH.prev) for this driver and
 // identity: nullopt when there is none to use. A checkpoint of another run is an InputError (the
 // caller offers --force). A damaged one (checksum, truncation, an older format) is not used: a
