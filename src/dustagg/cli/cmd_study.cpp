@@ -276,7 +276,9 @@ void add_study_command(CLI::App& app) {
   slurm->add_option("--partition", sa->partition, "Slurm partition");
   slurm->add_option("--time", sa->time, "time limit per array task")->capture_default_str();
   slurm->add_option("--cpus", sa->cpus, "CPUs (OpenMP threads) per array task")->capture_default_str();
-  slurm->callback([sa] {
+  // Not checked here: the machine that writes the scripts (a login node) need not have the GPU.
+  auto slurm_device = add_device_option(slurm);
+  slurm->callback([sa, slurm_device] {
     const StudySpec spec = prepare_directory(sa->file, sa->dir, false);
     if (spec.grid_mode == "search")
       throw InputError(sa->file + ": [grid].mode", "a threshold search decides its next radii from its results: run it "
@@ -285,6 +287,7 @@ void add_study_command(CLI::App& app) {
     so.partition = sa->partition;
     so.time = sa->time;
     so.cpus = sa->cpus;
+    so.device = slurm_device->name;
     so.program = self_executable();
     so.study_file = fs::absolute(sa->file).string();
     const std::string submit = write_slurm_scripts(spec, fs::absolute(sa->dir).string(), so);

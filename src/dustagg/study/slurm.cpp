@@ -26,10 +26,12 @@ std::string write_slurm_scripts(const StudySpec& spec, const std::string& dir, c
         "#SBATCH --time={}\n#SBATCH --output={}/logs/slurm-{}-%a.out\n",
         spec.name, name, n - 1, opt.cpus, opt.time, dir, name);
     if (!opt.partition.empty()) s += "#SBATCH --partition=" + opt.partition + "\n";
+    const bool on_gpu = opt.device != "cpu" && st != Stage::Bcca;
+    if (on_gpu) s += "#SBATCH --gres=gpu:1\n";
     s += fmt::format("export OMP_NUM_THREADS=${{SLURM_CPUS_PER_TASK:-{}}}\n"
                      "# Finished tasks are skipped; an interrupted one resumes from its checkpoint.\n"
-                     "exec \"{}\" study task \"{}\" -o \"{}\" --stage {} --index \"$SLURM_ARRAY_TASK_ID\"\n",
-                     opt.cpus, opt.program, opt.study_file, dir, name);
+                     "exec \"{}\" study task \"{}\" -o \"{}\" --stage {} --index \"$SLURM_ARRAY_TASK_ID\"{}\n",
+                     opt.cpus, opt.program, opt.study_file, dir, name, on_gpu ? " --device " + opt.device : "");
     const std::string path = (sdir / (name + ".sbatch")).string();
     write_text_atomically(path, s);
     submit += fmt::format("id=$(sbatch --parsable ${{prev:+--dependency=afterok:$prev}} {}.sbatch)\necho \"{}: job $id ({} tasks)\"\nprev=$id\n",

@@ -11,6 +11,9 @@ namespace dustagg {
 struct SlurmOptions {
   std::string partition, time = "24:00:00", program, study_file;
   int cpus = 2;
+  // "gpu": the stages that step a state (compress, sphere, collide) ask Slurm for one GPU per array
+  // task and run with --device gpu; bcca stays on the CPU.
+  std::string device = "cpu";
 };
 
 // Writes DIR/slurm/<stage>.sbatch and DIR/slurm/submit.sh; returns the path of submit.sh.
