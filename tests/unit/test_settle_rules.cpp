@@ -128,3 +128,82 @@ TEST(SettleRules, StateRoundTripContinuesIdentically) {
   ASSERT_TRUE(a.stick() && b.stick());
   EXPECT_EQ(a.stick()->t, b.stick()->t);
 }
+
+namespace {
+// The energetics of a joined pair for bound_joined: K_agg(t), contacts between the bodies(t);
+// U_bind = contacts x 1 (E_break = 1).
+struct Bound {
+  std::function<double(double)> ddelta, f_gro, K;
+  std::function<int64_t(double)> contacts;
+};
+SettleRules run_bound(const Bound& s, double t_max, double hold) {
+  SettleConfig cfg;
+  cfg.r1 = 1;
+  cfg.bound_hold = hold;
+  SettleRules r(cfg);
+  for (double t = 0; t <= t_max; t += 1) {
+    const int64_t c = s.contacts(t);
+    r.feed({t, s.ddelta(t), s.f_gro(t), s.K(t), static_cast<double>(c), c});
+  }
+  return r;
+}
+}  // namespace
+
+// A slow joined recession (the three campaign sticks that ran to t_end): the bodies keep
+// receding at a crawl and never turn back, with K_agg far below U_bind and the 10 contacts of the
+// neck unchanged. K_agg drops from 5 to 0.05, below 0.1 U_bind = 1, at t = 20: bound_joined
+// fires at 20 + hold 50 = 70; turned_back_joined never does.
+TEST(SettleRules, SlowJoinedRecessionIsBound) {
+  const Bound s{[](double t) { return t < 10 ? 1.0 : -0.01; }, [](double t) { return t < 2 ? 0.0 : 1.0; },
+                [](double t) { return t < 20 ? 5.0 : 0.05; }, [](double t) { return t < 2 ? int64_t{0} : int64_t{10}; }};
+  const SettleRules r = run_bound(s, 300, 50);
+  EXPECT_FALSE(r.stick().has_value());
+  EXPECT_FALSE(r.bounce().has_value());
+  ASSERT_TRUE(r.bound().has_value());
+  EXPECT_EQ(r.bound()->t, 70.0);
+  EXPECT_TRUE(r.first()->sticks());
+  EXPECT_EQ(r.first()->rule, SettleRule::BoundJoined);
+}
+
+// A neck being pulled apart: slow, K_agg small, but a contact between the bodies breaks every 20
+// samples, each restarting the wait (hold 30), until the last one goes at t = 100 and the bodies
+// are apart: never bound; the bounce is settled instead (receding at 0.5: hold 4 after t = 100).
+TEST(SettleRules, NeckLosingContactsIsNotBound) {
+  const Bound s{[](double t) { return t < 10 ? 1.0 : -0.5; }, [](double t) { return t < 2 || t >= 100 ? (t < 2 ? 0.0 : 0.01) : 1.0; },
+                [](double) { return 0.05; },
+                [](double t) { return t < 2 ? int64_t{0} : std::max<int64_t>(0, 5 - static_cast<int64_t>((t - 2) / 20)); }};
+  const SettleRules r = run_bound(s, 300, 30);
+  EXPECT_FALSE(r.bound().has_value());
+  ASSERT_TRUE(r.bounce().has_value());
+  EXPECT_EQ(r.bounce()->t, 104.0);
+  EXPECT_EQ(r.first()->rule, SettleRule::ApartReceding);
+}
+
+// Joined but moving with K_agg of half the binding energy: not bound, however long it lasts.
+TEST(SettleRules, EnergeticJoinedPairIsNotBound) {
+  const Bound s{[](double t) { return t < 10 ? 1.0 : -0.2; }, [](double t) { return t < 2 ? 0.0 : 1.0; },
+                [](double) { return 5.0; }, [](double t) { return t < 2 ? int64_t{0} : int64_t{10}; }};
+  EXPECT_FALSE(run_bound(s, 300, 10).bound().has_value());
+}
+
+// bound_joined's place in a checkpoint: restored mid-wait, it fires where an uninterrupted run
+// does; a state written before the rule existed (no bound keys) starts it afresh.
+TEST(SettleRules, BoundStateRoundTrip) {
+  SettleConfig cfg;
+  cfg.r1 = 1;
+  cfg.bound_hold = 50;
+  auto sample = [](double t) {
+    return SettleSample{t, t < 10 ? 1.0 : -0.01, t < 2 ? 0.0 : 1.0, t < 20 ? 5.0 : 0.05, t < 2 ? 0.0 : 10.0, t < 2 ? 0 : 10};
+  };
+  SettleRules a(cfg), b(cfg), old(cfg);
+  for (double t = 0; t <= 40; t += 1) a.feed(sample(t));
+  b.restore(nlohmann::json::parse(a.state().dump()));
+  nlohmann::json before_rule = a.state();
+  for (const char* k : {"t_bound", "bound_contacts", "bound"}) before_rule.erase(k);
+  old.restore(before_rule);
+  for (double t = 41; t <= 200; t += 1) { a.feed(sample(t)); b.feed(sample(t)); old.feed(sample(t)); }
+  ASSERT_TRUE(a.bound() && b.bound() && old.bound());
+  EXPECT_EQ(a.bound()->t, 70.0);
+  EXPECT_EQ(b.bound()->t, 70.0);
+  EXPECT_EQ(old.bound()->t, 91.0);  // the wait starts at the first sample after the restore
+}

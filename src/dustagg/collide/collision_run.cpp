@@ -116,9 +116,6 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     ContactParams params = ContactParams::from(mc);
     params.damping = 0;  // no damping in collisions (PHYSICS.md 4)
     state = make_system(std::move(both), params, cfg.dt);
-    SettleConfig sc;
-    sc.r1 = mc.r1;
-    st.rules = SettleRules(sc);
     st.t_end = cfg.end_coefficient * (R_agg / mc.r1) / cfg.v_imp_m_s;
     st.t_footnote = st.t_end / cfg.footnote_factor;
     st.n_steps = static_cast<int64_t>(std::ceil(st.t_end / cfg.dt));
@@ -128,6 +125,16 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     st.U0 = b0.elastic.normal;
     st.E0 = b0.total();
     st.x0 = state.particles().x;
+  }
+  // The settle rules' constants (a checkpoint holds only where they stand): the monomer radius,
+  // and bound_joined's wait, a tenth of t_end (docs/collisions.md).
+  {
+    SettleConfig sc;
+    sc.r1 = mc.r1;
+    sc.bound_hold = 0.1 * st.t_end;
+    SettleRules rules(sc);
+    if (resumed) rules.restore(st.rules.state());
+    st.rules = rules;
   }
   // From here on the run sees its state through the backend seam only.
   const std::unique_ptr<Stepper> stepper = backend ? backend(std::move(state)) : std::make_unique<System>(std::move(state));
@@ -162,10 +169,12 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     if (st.tracker.contacted() || s.contacts_between > 0) now = measure_outcome(sys, n1, n2);
     r[FGRO] = now ? now->f_gro : 0.0;
     st.rows.push_back(r);
-    const SettleRules::Fired fired = st.rules.feed({s.t, s.ddelta_agg, r[FGRO]});
+    const SettleRules::Fired fired =
+        st.rules.feed({s.t, s.ddelta_agg, r[FGRO], s.K_agg, r[NCB] * mc.E_break, s.contacts_between});
     if (fired.stick) st.stick_at = SettleRecord{s.t, r[FGRO], sys.step_count(), now->kind};
     if (fired.bounce) st.bounce_at = SettleRecord{s.t, r[FGRO], sys.step_count(), now->kind};
-    if (cfg.early_end == EarlyEnd::On && (fired.stick || fired.bounce)) st.ended_early = true;
+    if (fired.bound) st.bound_at = SettleRecord{s.t, r[FGRO], sys.step_count(), now->kind};
+    if (cfg.early_end == EarlyEnd::On && fired.any()) st.ended_early = true;
     switch (st.tracker.feed(s.t, s.delta_agg, s.ddelta_agg, s.K_agg, s.contacts_between)) {
       case PhaseEvent::Contact: st.at_contact = monomer_dissipation(sys); st.at_mc = st.at_contact; break;
       case PhaseEvent::NewMaxCompression:

@@ -94,6 +94,7 @@ void write_run_checkpoint(const std::string& path, const nlohmann::json& identit
                       {"footnote_done", st.footnote_done}, {"f_gro_footnote", st.f_gro_footnote},
                       {"n_largest_footnote", st.n_largest_footnote}, {"rules", st.rules.state()},
                       {"stick_at", record_json(st.stick_at)}, {"bounce_at", record_json(st.bounce_at)},
+                      {"bound_at", record_json(st.bound_at)},
                       {"wall_s", st.wall_s}};
   nlohmann::json snaps = nlohmann::json::array();
   for (const auto& e : st.snapshots) snaps.push_back({e.time_s, e.file});
@@ -122,6 +123,7 @@ bool read_run_checkpoint(const std::string& path, const nlohmann::json& identity
       st.n_largest_footnote = j.at("n_largest_footnote");
       st.rules.restore(j.at("rules"));
       st.stick_at = record_from(j.at("stick_at")); st.bounce_at = record_from(j.at("bounce_at"));
+      st.bound_at = j.contains("bound_at") ? record_from(j.at("bound_at")) : std::nullopt;  // before the third rule
       st.wall_s = j.at("wall_s");
       for (const auto& e : j.at("snapshots")) st.snapshots.push_back({e[0].get<double>(), e[1].get<std::string>()});
     } catch (const nlohmann::json::exception& e) {

@@ -85,7 +85,10 @@ nlohmann::json early_end_json(EarlyEnd mode, const RunState& st, const Outcome& 
                       {"outcome_at_stop", nullptr}, {"f_gro_at_stop", nullptr}};
   if (mode == EarlyEnd::Off) return j;
   const std::optional<SettleDecision> first = st.rules.first();
-  const std::optional<SettleRecord>& rec = !first ? std::nullopt : (first->sticks() ? st.stick_at : st.bounce_at);
+  auto record_of = [&](SettleRule r) -> const std::optional<SettleRecord>& {
+    return r == SettleRule::TurnedBackJoined ? st.stick_at : (r == SettleRule::ApartReceding ? st.bounce_at : st.bound_at);
+  };
+  const std::optional<SettleRecord> rec = first ? record_of(first->rule) : std::nullopt;
   if (rec) {
     j["rule"] = to_string(first->rule);
     j["t_stop_s"] = rec->t * t_c_s;
@@ -105,7 +108,8 @@ nlohmann::json early_end_json(EarlyEnd mode, const RunState& st, const Outcome& 
       return nlohmann::json{{"t_s", r->t * t_c_s}, {"outcome", r->outcome}, {"f_gro", r->f_gro}, {"step", r->step}};
     };
     j["rules"] = {{to_string(SettleRule::TurnedBackJoined), one(st.stick_at)},
-                  {to_string(SettleRule::ApartReceding), one(st.bounce_at)}};
+                  {to_string(SettleRule::ApartReceding), one(st.bounce_at)},
+                  {to_string(SettleRule::BoundJoined), one(st.bound_at)}};
   }
   return j;
 }

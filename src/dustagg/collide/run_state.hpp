@@ -34,7 +34,8 @@ struct RunState {
   double f_gro_footnote = 0;
   int64_t n_largest_footnote = 0;
   SettleRules rules;
-  std::optional<SettleRecord> stick_at, bounce_at;  // where each rule fired, if it did
+  // Where each rule fired, if it did: turned_back_joined, apart_receding, bound_joined.
+  std::optional<SettleRecord> stick_at, bounce_at, bound_at;
   bool ended_early = false;
   std::vector<PvdEntry> snapshots;
   double wall_s = 0;

@@ -6,7 +6,12 @@
 namespace dustagg {
 
 const char* to_string(SettleRule r) {
-  return r == SettleRule::TurnedBackJoined ? "turned_back_joined" : "apart_receding";
+  switch (r) {
+    case SettleRule::TurnedBackJoined: return "turned_back_joined";
+    case SettleRule::ApartReceding: return "apart_receding";
+    case SettleRule::BoundJoined: return "bound_joined";
+  }
+  return "?";
 }
 
 SettleRules::Fired SettleRules::feed(const SettleSample& s) {
@@ -42,14 +47,30 @@ SettleRules::Fired SettleRules::feed(const SettleSample& s) {
   } else {
     t_apart_ = -1;
   }
+  // Bound: joined, the relative motion's energy far below what the contacts between the bodies
+  // bind, and none of those contacts changing (a neck that is being pulled apart loses them).
+  const bool bound = joined && s.U_bind > 0 && s.K_agg < cfg_.bound_fraction * s.U_bind &&
+                     (t_bound_ < 0 || s.contacts_between == bound_contacts_);
+  if (!bound) {
+    t_bound_ = -1;
+  } else {
+    if (t_bound_ < 0) { t_bound_ = s.t; bound_contacts_ = s.contacts_between; }
+    if (!bound_ && s.t - t_bound_ >= std::max(cfg_.bound_hold, cfg_.min_hold)) {
+      bound_ = SettleDecision{SettleRule::BoundJoined, s.t, s.f_gro};
+      out.bound = bound_;
+    }
+  }
   prev_ddelta_ = s.ddelta;
   have_prev_ = true;
   return out;
 }
 
 std::optional<SettleDecision> SettleRules::first() const {
-  if (stick_ && bounce_) return stick_->t <= bounce_->t ? stick_ : bounce_;
-  return stick_ ? stick_ : bounce_;
+  std::optional<SettleDecision> f;
+  // Ties go to the rules in this order (the earlier rules' decisions as before the third rule).
+  for (const auto* d : {&stick_, &bounce_, &bound_})
+    if (*d && (!f || (*d)->t < f->t)) f = *d;
+  return f;
 }
 
 namespace {
@@ -66,7 +87,8 @@ std::optional<SettleDecision> decision_from(const nlohmann::json& j) {
 nlohmann::json SettleRules::state() const {
   return {{"joined_once", joined_once_}, {"t_recede", t_recede_}, {"t_turn", t_turn_},   {"stretch", stretch_},
           {"prev_ddelta", prev_ddelta_}, {"have_prev", have_prev_}, {"t_apart", t_apart_},
-          {"stick", decision_json(stick_)}, {"bounce", decision_json(bounce_)}};
+          {"stick", decision_json(stick_)}, {"bounce", decision_json(bounce_)},
+          {"t_bound", t_bound_}, {"bound_contacts", bound_contacts_}, {"bound", decision_json(bound_)}};
 }
 
 void SettleRules::restore(const nlohmann::json& j) {
@@ -75,6 +97,10 @@ void SettleRules::restore(const nlohmann::json& j) {
   t_apart_ = j.at("t_apart");
   stick_ = decision_from(j.at("stick"));
   bounce_ = decision_from(j.at("bounce"));
+  // Checkpoints from before the third rule: it starts from its initial state.
+  t_bound_ = j.value("t_bound", -1.0);
+  bound_contacts_ = j.value("bound_contacts", int64_t{0});
+  bound_ = j.contains("bound") ? decision_from(j.at("bound")) : std::nullopt;
 }
 
 }  // namespace dustagg
