@@ -41,8 +41,8 @@ struct CompressRequest {
   bool no_fast_approach = false;
   bool force = false;            // discard a checkpoint at PREFIX.checkpoint
   std::string output_prefix;     // PREFIX_phi<F>.agg per target, PREFIX.csv
-  // Where the steps run (--device): "cpu" or "gpu" (the CUDA backend); the same bits either way,
-  // so not part of what a run is (shown where it is not "cpu").
+  // Where the steps run (--device): "cpu" or "gpu" (the CUDA backend, written to give the same
+  // bits), so not part of what a run is (shown where it is not "cpu").
   std::string device = "cpu";
 };
 
