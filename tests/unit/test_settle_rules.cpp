@@ -187,7 +187,8 @@ TEST(SettleRules, EnergeticJoinedPairIsNotBound) {
 }
 
 // bound_joined's place in a checkpoint: restored mid-wait, it fires where an uninterrupted run
-// does; a state written before the rule existed (no bound keys) starts it afresh.
+// does; a state written before the rule existed (no bound keys) goes on without it, as the run
+// began, and keeps it off through later checkpoints.
 TEST(SettleRules, BoundStateRoundTrip) {
   SettleConfig cfg;
   cfg.r1 = 1;
@@ -202,8 +203,12 @@ TEST(SettleRules, BoundStateRoundTrip) {
   for (const char* k : {"t_bound", "bound_contacts", "bound"}) before_rule.erase(k);
   old.restore(before_rule);
   for (double t = 41; t <= 200; t += 1) { a.feed(sample(t)); b.feed(sample(t)); old.feed(sample(t)); }
-  ASSERT_TRUE(a.bound() && b.bound() && old.bound());
+  ASSERT_TRUE(a.bound() && b.bound());
   EXPECT_EQ(a.bound()->t, 70.0);
   EXPECT_EQ(b.bound()->t, 70.0);
-  EXPECT_EQ(old.bound()->t, 91.0);  // the wait starts at the first sample after the restore
+  EXPECT_FALSE(old.bound().has_value());
+  SettleRules again(cfg);
+  again.restore(nlohmann::json::parse(old.state().dump()));
+  for (double t = 201; t <= 300; t += 1) again.feed(sample(t));
+  EXPECT_FALSE(again.bound().has_value());
 }

@@ -49,7 +49,7 @@ SettleRules::Fired SettleRules::feed(const SettleSample& s) {
   }
   // Bound: joined, the relative motion's energy far below what the contacts between the bodies
   // bind, and none of those contacts changing (a neck that is being pulled apart loses them).
-  const bool bound = joined && s.U_bind > 0 && s.K_agg < cfg_.bound_fraction * s.U_bind &&
+  const bool bound = bound_enabled_ && joined && s.U_bind > 0 && s.K_agg < cfg_.bound_fraction * s.U_bind &&
                      (t_bound_ < 0 || s.contacts_between == bound_contacts_);
   if (!bound) {
     t_bound_ = -1;
@@ -88,7 +88,8 @@ nlohmann::json SettleRules::state() const {
   return {{"joined_once", joined_once_}, {"t_recede", t_recede_}, {"t_turn", t_turn_},   {"stretch", stretch_},
           {"prev_ddelta", prev_ddelta_}, {"have_prev", have_prev_}, {"t_apart", t_apart_},
           {"stick", decision_json(stick_)}, {"bounce", decision_json(bounce_)},
-          {"t_bound", t_bound_}, {"bound_contacts", bound_contacts_}, {"bound", decision_json(bound_)}};
+          {"t_bound", t_bound_}, {"bound_contacts", bound_contacts_}, {"bound", decision_json(bound_)},
+          {"bound_enabled", bound_enabled_}};
 }
 
 void SettleRules::restore(const nlohmann::json& j) {
@@ -97,7 +98,9 @@ void SettleRules::restore(const nlohmann::json& j) {
   t_apart_ = j.at("t_apart");
   stick_ = decision_from(j.at("stick"));
   bounce_ = decision_from(j.at("bounce"));
-  // Checkpoints from before the third rule: it starts from its initial state.
+  // A checkpoint from before the third rule: the run goes on with the two it began with, so that
+  // it ends as it would have uninterrupted.
+  bound_enabled_ = j.contains("t_bound") ? j.value("bound_enabled", true) : false;
   t_bound_ = j.value("t_bound", -1.0);
   bound_contacts_ = j.value("bound_contacts", int64_t{0});
   bound_ = j.contains("bound") ? decision_from(j.at("bound")) : std::nullopt;

@@ -12,9 +12,10 @@
 //                       needs to open a gap of `gap_r1` monomer radii (whatever was transferred).
 //   bound_joined        (sticking) the bodies, one cluster, move relative to each other with a
 //                       kinetic energy K_agg below `bound_fraction` of the binding energy of the
-//                       contacts between them (U_bind), and no contact between them broke or
-//                       formed, continuously for `bound_hold`: the slow joined recessions that
-//                       never turn back within t_end.
+//                       contacts between them (U_bind), and the number of contacts between
+//                       them unchanged, continuously for `bound_hold`: the slow joined
+//                       recessions that never turn back within t_end. A run resumed from a state
+//                       written before this rule existed goes on without it (as it began).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -85,6 +86,7 @@ class SettleRules {
   double t_apart_ = -1;        // start of the current apart-and-receding stretch (-1: none)
   double t_bound_ = -1;        // start of the current bound stretch (-1: none)
   int64_t bound_contacts_ = 0; // contacts between the bodies over it
+  bool bound_enabled_ = true;  // false for a run that began before the rule existed
   std::optional<SettleDecision> stick_, bounce_, bound_;
 };
 
