@@ -56,7 +56,7 @@ void compare_with_reference(const System& sys, int steps, double rate_per_step =
   }
 }
 
-ChannelEnergy all_dissipation(const Stepper& s) { return to_system(s).energy().dissipated; }
+ChannelEnergy all_dissipation(const Stepper& s) { return energy_books(s).dissipated; }
 
 TEST(CudaStepper, FastCollisionBitForBitWithTheReference) {
   const System sys = bench_collision(300, 40.0);

@@ -8,7 +8,6 @@
 #include <string>
 #include <utility>
 
-#include "dustagg/backend/stepper_state.hpp"
 #include "dustagg/cli/state_hash.hpp"
 #include "dustagg/collide/bench_scenario.hpp"
 #include "dustagg/io/input_error.hpp"
