@@ -196,3 +196,59 @@ TEST(Sensitivity, RecoversAKnownShiftAndTheJointLaw) {
   const std::string csv = sensitivity_csv(s);
   EXPECT_NE(csv.find("twice,collision.dt = 0.05,spheres,0.5,m_v1,,logistic,"), std::string::npos) << csv;
 }
+
+// A variant that ran part of the baseline's cells (one velocity, a cell missing) is compared with the
+// baseline on the cells both ran: a variant identical to the baseline there shifts by exactly 1,
+// whatever the baseline's other cells say.
+TEST(Sensitivity, ShiftsAreTakenOnTheCellsBothRan) {
+  Rng rng(11);
+  StudyRuns base, same;
+  base.name = "baseline";
+  same.name = "narrow";
+  same.shares = VariantShares::Spheres;
+  same.changed = {{"collision.dt", "0.05"}};
+  same.grid = "velocities_m_per_s = [8]";
+  base.samples = same.samples = 6;
+  for (double v : {6.0, 8.0})
+    for (int i = 0; i < 8; ++i)
+      for (int k = 1; k <= 6; ++k) {
+        CollisionRecord r;
+        r.phi = 0.5; r.v_m_s = v; r.radius_r1 = 10 + i; r.sample = k;
+        r.mass_g = std::exp(-24.0 + 0.25 * i);
+        r.f_gro = rng.uniform() < 1.0 / (1.0 + std::exp(-(std::log(r.mass_g) + 23.0) / 0.3)) ? 0.0 : 1.0;
+        base.runs.push_back(r);
+        // The variant: the baseline's outcomes at 8 m/s, but without its largest cell of sample 1.
+        if (v == 8.0 && !(i == 7 && k == 1)) same.runs.push_back(r);
+      }
+  SensitivityOptions opt;
+  opt.fit_v_max_m_s = 13;
+  opt.bootstrap = 30;
+  const auto s = analyse_sensitivity({base, same}, opt);
+  const auto& t = s["studies"][1];
+  EXPECT_EQ(t["collisions"].get<std::size_t>(), 47u);
+  EXPECT_EQ(t["common_collisions"].get<std::size_t>(), 47u);
+  EXPECT_EQ(t["grid"], "velocities_m_per_s = [8]");
+  int rows = 0;
+  for (const auto& row : t["rows"]) {
+    ++rows;
+    for (const char* est : {"logistic", "interpolation"}) {
+      const auto& sh = row["shift"][est];
+      ASSERT_TRUE(sh["ratio"].is_number()) << est << " " << row.dump();
+      EXPECT_EQ(sh["ratio"].get<double>(), 1.0) << est << " " << row.dump();
+      EXPECT_EQ(sh["bootstrap"]["lo"].get<double>(), 1.0) << est;
+      EXPECT_EQ(sh["bootstrap"]["hi"].get<double>(), 1.0) << est;
+      EXPECT_EQ(sh["variant_g"], sh["baseline_g"]) << est;
+    }
+  }
+  EXPECT_EQ(rows, 2);  // m_crit at 8 m/s and m_v1 from it; nothing at 6 m/s
+  // The baseline's own rows still use all its runs (both velocities): its m_v1 is not the one
+  // on the cells it shares with the variant.
+  auto m_v1_row = [](const nlohmann::json& st) {
+    for (const auto& row : st["rows"]) if (row["quantity"] == "m_v1") return row;
+    return nlohmann::json();
+  };
+  EXPECT_NE(m_v1_row(s["studies"][0])["logistic"]["value_g"], m_v1_row(t)["shift"]["logistic"]["baseline_g"]);
+  const std::string table = sensitivity_table(s);
+  EXPECT_NE(table.find("narrow (collision.dt = 0.05; on velocities_m_per_s = [8]; shares spheres, 47 collisions, 47 on cells "
+                       "the baseline ran)"), std::string::npos) << table;
+}

@@ -191,10 +191,58 @@ TEST(Variants, ShareTheBaselineTasksUpstreamOfTheirKeys) {
 TEST(Variants, BadVariantsAreRefusedWithTheirKey) {
   EXPECT_NE(error_of("[variants.x]\ncollision.dtt = 0.05\n").find("unknown key 'dtt' (did you mean 'dt'?)"), std::string::npos);
   EXPECT_NE(error_of("[variants.x]\ncollision.dt = -1\n").find("(variant x): [collision].dt"), std::string::npos);
-  EXPECT_NE(error_of("[variants.x]\ngrid.filling_factors = [0.4]\n").find("cannot change [grid]"), std::string::npos);
+  EXPECT_NE(error_of("[variants.x]\nanalysis.bootstrap = 4\n").find("cannot change [analysis]"), std::string::npos);
+  EXPECT_NE(error_of("[variants.x]\ncollision.dt = 0.05\ngrid.filling_factors = [0.4]\n").find("only narrow grid.velocities_m_per_s"),
+            std::string::npos);
+  EXPECT_NE(error_of("[variants.x]\ncollision.dt = 0.05\ngrid.velocities_m_per_s = [5.0]\n").find("5 is not one of the baseline's"),
+            std::string::npos);
+  EXPECT_NE(error_of("[variants.x]\ncollision.dt = 0.05\ngrid.velocities_m_per_s = []\n").find("non-empty list"), std::string::npos);
+  EXPECT_NE(error_of("[variants.x]\ngrid.velocities_m_per_s = [12.0]\n").find("changes no model choice"), std::string::npos);
   EXPECT_NE(error_of("[variants.x]\nstudy.seed = 4\n").find("cannot be varied"), std::string::npos);
   EXPECT_NE(error_of("[variants.x]\nmaterial.gamma_J_m2 = -0.1\n").find("gamma_J_m2"), std::string::npos);
   EXPECT_NE(error_of("[variants.x]\n").find("must be a table of the keys it changes"), std::string::npos);
   EXPECT_NE(error_of("[variants.baseline]\ncollision.dt = 0.05\n").find("not 'baseline'"), std::string::npos);
   EXPECT_NE(error_of("[variants]\nx = 3\n").find("must be a table of the keys it changes"), std::string::npos);
+}
+
+// A variant may run on some of the baseline's velocities: the same tasks as on the whole grid at
+// those velocities (same seeds, same spheres), none at the others, and the narrowing is recorded
+// apart from the model choice it changes.
+TEST(Variants, MayRunOnPartOfTheBaselinesVelocities) {
+  const StudySpec s = read_study_file(write_study("narrow", R"(
+[variants.twist_fast]
+material.twist_stiffness = "material_shear"
+grid.velocities_m_per_s = [12.0]
+[variants.twist]
+material.twist_stiffness = "material_shear"
+)"));
+  ASSERT_EQ(s.variants.size(), 2u);
+  const StudyVariant& narrow = s.variants[0].name == "twist_fast" ? s.variants[0] : s.variants[1];
+  const StudyVariant& whole = s.variants[0].name == "twist_fast" ? s.variants[1] : s.variants[0];
+  EXPECT_EQ(narrow.changed, whole.changed);
+  EXPECT_EQ(narrow.shares, whole.shares);
+  EXPECT_EQ(narrow.grid, "velocities_m_per_s = [12]");
+  EXPECT_TRUE(whole.grid.empty());
+  EXPECT_EQ(narrow.spec.velocities_m_s, std::vector<double>{12.0});
+  EXPECT_EQ(differing_fields(whole.spec, narrow.spec), std::set<std::string>{"velocities_m_per_s"});
+  EXPECT_EQ(study_json(s)["variants"]["twist_fast"]["grid"], "velocities_m_per_s = [12]");
+  EXPECT_FALSE(study_json(s)["variants"]["twist"].contains("grid"));
+
+  const std::string dir = (fs::temp_directory_path() / "dustagg_variants_narrow_never_created").string();
+  std::map<std::string, const CollideRequest*> at_12;
+  const auto whole_plan = plan_one_study(s, dir, "twist"), narrow_plan = plan_one_study(s, dir, "twist_fast");
+  for (const auto& t : whole_plan)
+    if (t.stage == Stage::Collide && std::get<CollideRequest>(t.request).cfg.v_imp_m_s == 12.0)
+      at_12[t.id.substr(std::string("twist.").size())] = &std::get<CollideRequest>(t.request);
+  ASSERT_EQ(at_12.size(), 4u);
+  int collisions = 0;
+  for (const auto& t : narrow_plan) {
+    if (t.stage != Stage::Collide) continue;
+    const auto& r = std::get<CollideRequest>(t.request);
+    const CollideRequest& w = *at_12.at(t.id.substr(std::string("twist_fast.").size()));
+    EXPECT_EQ(r.cfg.seed, w.cfg.seed) << t.id;
+    EXPECT_EQ(fs::path(r.a).filename(), fs::path(w.a).filename()) << t.id;
+    ++collisions;
+  }
+  EXPECT_EQ(collisions, 4);
 }

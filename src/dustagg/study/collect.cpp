@@ -172,6 +172,7 @@ CollectReport collect_study(const StudySpec& spec, const std::string& dir) {
     s.name = v.name;
     s.changed = v.changed;
     s.shares = v.shares;
+    s.grid = v.grid;
     s.samples = v.spec.samples;
     const CollectReport r = collect_one(v.spec, plan_one_study(spec, dir, v.name), variant_dir(dir, v.name), s.runs);
     rep.variant_collisions += r.collisions;

@@ -80,6 +80,20 @@ Estimates estimate(const StudyRuns& s, const Draw& draw, const SensitivityOption
   return e;
 }
 
+// The runs of `s` at the cells (phi, R, v, sample) that `other` ran too. A variant's shift is
+// taken on these, so that a variant run on part of the grid, or one whose runs are not all done,
+// is compared with the baseline on the same cells and not with cells it never had.
+StudyRuns on_common_cells(const StudyRuns& s, const StudyRuns& other) {
+  using Cell = std::tuple<double, double, double, int>;
+  std::set<Cell> theirs;
+  for (const CollisionRecord& r : other.runs) theirs.insert({r.phi, r.radius_r1, r.v_m_s, r.sample});
+  StudyRuns c = s;
+  c.runs.clear();
+  for (const CollisionRecord& r : s.runs)
+    if (theirs.count({r.phi, r.radius_r1, r.v_m_s, r.sample})) c.runs.push_back(r);
+  return c;
+}
+
 nlohmann::json num(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); }
 
 nlohmann::json interval(std::vector<double> v, int replicates) {
@@ -127,6 +141,14 @@ nlohmann::json analyse_sensitivity(const std::vector<StudyRuns>& studies, const 
   };
   std::vector<Estimates> point;
   for (const auto& s : studies) point.push_back(estimate(s, all_of(s), opt));
+  std::vector<StudyRuns> base_common(studies.size()), var_common(studies.size());
+  std::vector<Estimates> point_base_common(studies.size()), point_var_common(studies.size());
+  for (std::size_t i = 1; i < studies.size(); ++i) {
+    base_common[i] = on_common_cells(base, studies[i]);
+    var_common[i] = on_common_cells(studies[i], base);
+    point_base_common[i] = estimate(base_common[i], all_of(base), opt);
+    point_var_common[i] = estimate(var_common[i], all_of(studies[i]), opt);
+  }
   // Bootstrap: one draw of sample ids per replicate for the baseline and every variant with as many
   // samples (sample k is the same BCCA seed, and where shared the same cell and sphere, in both).
   std::vector<std::map<Key, std::vector<double>>> boot_log(studies.size()), boot_int(studies.size());
@@ -141,21 +163,23 @@ nlohmann::json analyse_sensitivity(const std::vector<StudyRuns>& studies, const 
       for (int i = 0; i < K; ++i) d.push_back(1 + static_cast<int>(rng.below(static_cast<uint64_t>(K))));
       return by_count.emplace(K, d).first->second;
     };
-    const Estimates eb = estimate(base, draw_for(base.samples), opt);
+    auto ratios = [](const std::map<Key, double>& v, const std::map<Key, double>& b, std::map<Key, std::vector<double>>& out) {
+      for (const auto& [k, m] : v) {
+        const auto c = b.find(k);
+        if (std::isfinite(m) && c != b.end() && std::isfinite(c->second)) out[k].push_back(m / c->second);
+      }
+    };
     for (std::size_t i = 0; i < studies.size(); ++i) {
-      const Estimates e = i == 0 ? eb : estimate(studies[i], draw_for(studies[i].samples), opt);
-      for (const auto& [k, m] : e.logistic_g) {
-        if (!std::isfinite(m)) continue;
-        boot_log[i][k].push_back(m);
-        const auto b = eb.logistic_g.find(k);
-        if (i > 0 && b != eb.logistic_g.end() && std::isfinite(b->second)) shift_log[i][k].push_back(m / b->second);
-      }
-      for (const auto& [k, m] : e.interpolation_g) {
-        if (!std::isfinite(m)) continue;
-        boot_int[i][k].push_back(m);
-        const auto b = eb.interpolation_g.find(k);
-        if (i > 0 && b != eb.interpolation_g.end() && std::isfinite(b->second)) shift_int[i][k].push_back(m / b->second);
-      }
+      const Estimates e = estimate(studies[i], draw_for(studies[i].samples), opt);
+      for (const auto& [k, m] : e.logistic_g)
+        if (std::isfinite(m)) boot_log[i][k].push_back(m);
+      for (const auto& [k, m] : e.interpolation_g)
+        if (std::isfinite(m)) boot_int[i][k].push_back(m);
+      if (i == 0) continue;
+      const Estimates eb = estimate(base_common[i], draw_for(base.samples), opt);
+      const Estimates ev = estimate(var_common[i], draw_for(studies[i].samples), opt);
+      ratios(ev.logistic_g, eb.logistic_g, shift_log[i]);
+      ratios(ev.interpolation_g, eb.interpolation_g, shift_int[i]);
     }
   }
   nlohmann::json out_studies = nlohmann::json::array();
@@ -185,9 +209,17 @@ nlohmann::json analyse_sensitivity(const std::vector<StudyRuns>& studies, const 
           const auto a = v.find(key), c = b.find(key);
           return (a == v.end() || c == b.end()) ? kNaN : a->second / c->second;
         };
-        row["shift"] = {{"logistic", {{"ratio", num(ratio(point[i].logistic_g, point[0].logistic_g))},
+        auto value = [&key](const std::map<Key, double>& v) {
+          const auto a = v.find(key);
+          return num(a == v.end() ? kNaN : a->second);
+        };
+        const Estimates& pv = point_var_common[i];
+        const Estimates& pb = point_base_common[i];
+        row["shift"] = {{"logistic", {{"ratio", num(ratio(pv.logistic_g, pb.logistic_g))},
+                                      {"variant_g", value(pv.logistic_g)}, {"baseline_g", value(pb.logistic_g)},
                                       {"bootstrap", interval(shift_log[i][k], opt.bootstrap)}}},
-                        {"interpolation", {{"ratio", num(ratio(point[i].interpolation_g, point[0].interpolation_g))},
+                        {"interpolation", {{"ratio", num(ratio(pv.interpolation_g, pb.interpolation_g))},
+                                           {"variant_g", value(pv.interpolation_g)}, {"baseline_g", value(pb.interpolation_g)},
                                            {"bootstrap", interval(shift_int[i][k], opt.bootstrap)}}}};
       }
       rows.push_back(row);
@@ -195,7 +227,9 @@ nlohmann::json analyse_sensitivity(const std::vector<StudyRuns>& studies, const 
     out_studies.push_back({{"name", s.name}, {"changed", s.changed}, {"shares", to_string(s.shares)},
                            {"paired", i > 0 && s.shares == VariantShares::Spheres},
                            {"resampling", i == 0 || s.samples == base.samples ? "joint sample ids" : "independent"},
-                           {"samples", s.samples}, {"collisions", s.runs.size()}, {"rows", rows}});
+                           {"samples", s.samples}, {"collisions", s.runs.size()},
+                           {"common_collisions", i == 0 ? s.runs.size() : var_common[i].runs.size()}, {"rows", rows}});
+    if (!s.grid.empty()) out_studies.back()["grid"] = s.grid;
   }
   return {{"threshold_f", opt.f_threshold},
           {"fit_v_max_m_per_s", opt.fit_v_max_m_s},
@@ -206,7 +240,8 @@ nlohmann::json analyse_sensitivity(const std::vector<StudyRuns>& studies, const 
             {"interpolation", "PHYSICS.md 8.2-8.3: first downward crossing of the sample-mean f_gro, linear in log m; "
                               "m_v1 by the fixed-slope fit"},
             {"bootstrap", "16-84% over sample ids drawn with replacement, one draw for the baseline and each variant "
-                          "with as many samples (paired where the variant shares the spheres)"}}},
+                          "with as many samples (paired where the variant shares the spheres)"},
+            {"shift", "variant / baseline, both estimated on the cells (phi, R, v, sample) that both ran"}}},
           {"bootstrap_replicates", opt.bootstrap},
           {"seed", opt.seed},
           {"studies", out_studies}};
@@ -269,8 +304,11 @@ std::string sensitivity_table(const nlohmann::json& s) {
                        b["hi"].is_number() ? fmt::format("{:.2f}", b["hi"].get<double>()) : "?");
   };
   for (const auto& st : s["studies"]) {
-    out += fmt::format("  {} ({}; shares {}, {} collisions)\n", st["name"].get<std::string>(), changed_text(st["changed"]),
-                       st["shares"].get<std::string>(), st["collisions"].get<std::size_t>());
+    const std::string grid = st.contains("grid") ? "; on " + st["grid"].get<std::string>() : "";
+    const std::string common = st["name"] == "baseline" ? ""
+        : fmt::format(", {} on cells the baseline ran", st.value("common_collisions", std::size_t{0}));
+    out += fmt::format("  {} ({}{}; shares {}, {} collisions{})\n", st["name"].get<std::string>(), changed_text(st["changed"]),
+                       grid, st["shares"].get<std::string>(), st["collisions"].get<std::size_t>(), common);
     for (const auto& row : st["rows"]) {
       const auto& lg = row["logistic"];
       const auto& in = row["interpolation"];

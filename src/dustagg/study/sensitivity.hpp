@@ -22,6 +22,7 @@ struct StudyRuns {
   std::map<std::string, std::string> changed;  // the variant's keys (empty for the baseline)
   VariantShares shares = VariantShares::Nothing;
   int samples = 0;
+  std::string grid;  // the part of the baseline's grid a variant runs on ("" for all of it)
   std::vector<CollisionRecord> runs;
 };
 

@@ -1,10 +1,12 @@
 #include "dustagg/study/study_file.hpp"
 
+#include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -244,6 +246,31 @@ VariantShares shares_of(const std::string& table, const std::string& key) {
   return VariantShares::Nothing;  // [material], [study].bcca_monomers / material_preset
 }
 
+// A variant may run on part of the baseline's velocities, to spend a campaign's steps on the
+// choices rather than on every velocity of each; its shift is then taken on the cells it shares
+// with the baseline (study/sensitivity). Anything but a subset would leave it nothing to pair.
+std::string velocity_subset(const toml::table& keys, const StudySpec& base, const std::string& at) {
+  for (const auto& [kk, kn] : keys) {
+    (void)kn;
+    if (kk.str() != "velocities_m_per_s")
+      throw InputError(at + ".grid." + std::string(kk.str()),
+                       "cannot be varied: a variant may only narrow grid.velocities_m_per_s to some of the baseline's");
+  }
+  const toml::array* a = keys.get("velocities_m_per_s")->as_array();
+  if (!a || a->empty()) throw InputError(at + ".grid.velocities_m_per_s", "must be a non-empty list of the baseline's velocities");
+  std::string text;
+  for (const auto& n : *a) {
+    const std::optional<double> x = n.value<double>();
+    const bool in_base = x && std::any_of(base.velocities_m_s.begin(), base.velocities_m_s.end(),
+                                          [&](double b) { return std::abs(b - *x) <= 1e-12 * std::abs(b); });
+    if (!in_base)
+      throw InputError(at + ".grid.velocities_m_per_s",
+                       fmt::format("{} is not one of the baseline's velocities", x ? fmt::format("{}", *x) : "a non-number"));
+    text += (text.empty() ? "" : ", ") + fmt::format("{}", *x);
+  }
+  return "velocities_m_per_s = [" + text + "]";
+}
+
 StudyVariant parse_variant(const toml::table& root, const StudySpec& base, const std::string& name, const toml::node& node,
                            const std::string& path) {
   const std::string at = path + ": [variants." + name + "]";
@@ -256,14 +283,22 @@ StudyVariant parse_variant(const toml::table& root, const StudySpec& base, const
   StudyVariant v;
   v.name = name;
   v.shares = VariantShares::Spheres;
-  const std::set<std::string> tables{"study", "material", "preparation", "collision"};
+  const std::set<std::string> tables{"study", "material", "preparation", "collision", "grid"};
   for (const auto& [tk, tn] : *vt) {
     const std::string table(tk.str());
     if (!tables.count(table))
       throw InputError(at, "cannot change [" + table + "]: a variant changes model choices in [study] (bcca_monomers, "
-                           "material_preset), [material], [preparation] or [collision]" + suggestion(table, tables));
+                           "material_preset), [material], [preparation] or [collision], and may run on part of the "
+                           "baseline's velocities (grid.velocities_m_per_s)" + suggestion(table, tables));
     const toml::table* keys = tn.as_table();
     if (!keys || keys->empty()) throw InputError(at + "." + table, "must hold keys, e.g. " + table + ".KEY = VALUE");
+    if (table == "grid") {
+      v.grid = velocity_subset(*keys, base, at);
+      toml::table& grid = *merged["grid"].as_table();
+      grid.erase("velocity_count");
+      grid.insert_or_assign("velocities_m_per_s", *keys->get("velocities_m_per_s"));
+      continue;
+    }
     if (table == "material" && !merged.get("material")) {
       // The baseline's material (a preset, or the default) written out, so that keys override it.
       merged.insert_or_assign("material", material_table(base.material));
@@ -291,6 +326,7 @@ StudyVariant parse_variant(const toml::table& root, const StudySpec& base, const
       v.shares = std::min(v.shares, shares_of(table, key));
     }
   }
+  if (v.changed.empty()) throw InputError(at, "changes no model choice: a variant's grid keys only narrow where it runs");
   v.spec = parse_study(merged, path + " (variant " + name + ")");
   return v;
 }
@@ -365,7 +401,10 @@ nlohmann::json study_json(const StudySpec& s) {
   if (!s.variants.empty()) {
     nlohmann::json vs = nlohmann::json::object();
     for (const auto& v : s.variants)
+    {
       vs[v.name] = {{"changed", v.changed}, {"shares", to_string(v.shares)}, {"spec", study_json(v.spec)}};
+      if (!v.grid.empty()) vs[v.name]["grid"] = v.grid;
+    }
     j["variants"] = vs;
   }
   return j;

@@ -60,6 +60,7 @@ struct StudyVariant {
   StudySpec spec;                               // the baseline with the overrides (no variants)
   std::map<std::string, std::string> changed;   // "table.key" -> the value as written
   VariantShares shares = VariantShares::Nothing;
+  std::string grid;  // the part of the baseline's grid it runs on ("" for all of it)
 };
 
 // Parses and validates; every problem is an InputError naming the file, the table and the key.
