@@ -69,6 +69,8 @@ bad() {  # name, pattern, TOML lines appended to tiny.toml
 }
 bad unknown-key "variant x.*unknown key 'dtt'" "[variants.x]" "collision.dtt = 0.05"
 bad bad-value "variant x.*\[collision\]\.dt.*positive" "[variants.x]" "collision.dt = -0.05"
-bad grid "cannot change \[grid\]" "[variants.x]" "grid.filling_factors = [0.4]"
+bad grid "grid.filling_factors: cannot be varied: a variant may only narrow grid.velocities_m_per_s" "[variants.x]" "collision.dt = 0.05" "grid.filling_factors = [0.4]"
+bad grid-velocity "grid.velocities_m_per_s: 3 is not one of the baseline's velocities" "[variants.x]" "collision.dt = 0.05" "grid.velocities_m_per_s = [3.0]"
+bad analysis "cannot change \[analysis\]" "[variants.x]" "analysis.bootstrap = 3"
 bad bad-material "variant x.*young" "[variants.x]" "material.young_Pa = 0"
 echo "study variants: shared cells and spheres as stated, per-variant results, sensitivity table, rerun idle, bad variants refused"
