@@ -333,7 +333,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
       {"particle_steps_per_s", static_cast<double>(n1 + n2) * static_cast<double>(sys.step_count() - step0) /
                                    std::max(1e-9, wall - st.wall_s)},
       {"timing_s", {{"neighbor", tm.neighbor}, {"contacts", tm.contacts}, {"integration", tm.integration},
-                    {"analysis", tm.analysis}, {"output", tm.output}}},
+                    {"analysis", tm.analysis}, {"output", tm.output}, {"serial", tm.serial}}},
       {"team", team_json(tm.team)},
       {"resumed", resumed},
       {"backend", std::string(sys.backend())},

@@ -28,6 +28,7 @@ void print_timing_breakdown(const std::string& summary_path) {
   tm.integration = t.value("integration", 0.0);
   tm.analysis = t.value("analysis", 0.0);
   tm.output = t.value("output", 0.0);
+  tm.serial = t.value("serial", 0.0);
   if (j.contains("team")) tm.team = team_from_json(j["team"]);
   if (tm.total() > 0) fmt::print(stderr, "{}\n", timing_breakdown(tm));
 }
