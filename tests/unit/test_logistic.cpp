@@ -206,7 +206,7 @@ TEST(Sensitivity, ShiftsAreTakenOnTheCellsBothRan) {
   base.name = "baseline";
   same.name = "narrow";
   same.shares = VariantShares::Spheres;
-  same.changed = {{"collision.dt", "0.05"}};
+  same.changed = {{"collision.dt", "0.050000000000000003"}};  // as toml++ records 0.05; shown as 0.05
   same.grid = "velocities_m_per_s = [8]";
   base.samples = same.samples = 6;
   for (double v : {6.0, 8.0})

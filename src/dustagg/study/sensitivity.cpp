@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <tuple>
@@ -250,9 +251,16 @@ nlohmann::json analyse_sensitivity(const std::vector<StudyRuns>& studies, const 
 namespace {
 std::string g(const nlohmann::json& x) { return x.is_number() ? fmt::format("{:.4e}", x.get<double>()) : ""; }
 std::string r3(const nlohmann::json& x) { return x.is_number() ? fmt::format("{:.3f}", x.get<double>()) : ""; }
+// A value as the study file's author wrote it: toml++ records doubles with all their digits
+// (0.050000000000000003), which the shortest form that reads back the same shows as 0.05.
+std::string value_shown(const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  return (!v.empty() && end == v.c_str() + v.size()) ? fmt::format("{}", x) : v;
+}
 std::string changed_text(const nlohmann::json& c) {
   std::string s;
-  for (const auto& [k, v] : c.items()) s += (s.empty() ? "" : "; ") + k + " = " + v.get<std::string>();
+  for (const auto& [k, v] : c.items()) s += (s.empty() ? "" : "; ") + k + " = " + value_shown(v.get<std::string>());
   return s.empty() ? "(baseline)" : s;
 }
 }  // namespace
