@@ -16,6 +16,7 @@
 #include "dustagg/io/aggregate_file.hpp"
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/manifest.hpp"
+#include "dustagg/tasks/console.hpp"
 #include "dustagg/version.hpp"
 
 namespace py = pybind11;
@@ -47,7 +48,12 @@ bool collide(const std::string& a, const std::string& b, const std::string& out,
   std::exception_ptr failure;
   std::thread worker([&] {
     try {
-      status = dustagg::run_collision(cfg, in, out, stop);
+      dustagg::CollisionCallbacks cb;
+      cb.stop = [&] { return stop.load(); };
+      dustagg::ProgressLine line("collide");
+      if (cfg.progress) dustagg::show_collision_progress(cb, line);
+      status = dustagg::run_collision(cfg, in, out, cb);
+      line.finish();
     } catch (...) {
       failure = std::current_exception();
     }

@@ -256,6 +256,75 @@ std::vector<std::string> lines_of(const fs::path& p) {
   return out;
 }
 
+// The driver's callbacks (issue 14): a caller watches the run (each sample with the state it was
+// measured on, the phase events, the checkpoints, the progress) and stops it at a chosen sample,
+// with no signal and no clock. Cut at the 1000th of ~2000 samples (past the contact), the run
+// resumes from exactly there and ends as the uncut run does: summary and series.
+TEST(Collide, CallbacksWatchARunAndStopItAtAChosenSample) {
+  const std::string path = make_sphere_file("s6cb.agg", 6, 0.5, 13);
+  const CollisionConfig cfg = short_config(3.0);
+  std::atomic<bool> go{false};
+  const fs::path whole = fresh_dir("callbacks-whole");
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), whole.string(), go), RunStatus::Finished);
+
+  struct Watch {
+    std::vector<int64_t> sample_steps;  // the step of each sample seen
+    std::vector<PhaseEvent> phases;
+    std::vector<std::pair<int64_t, bool>> checkpoints;  // (step, stopping)
+    std::vector<int64_t> resumed_at;
+    int64_t last_progress_step = -1, n_steps = 0;
+    bool rows_are_the_states = true;  // each row's time is its state's: the row was measured on it
+  };
+  auto watching = [](Watch& w) {
+    CollisionCallbacks cb;
+    cb.sample = [&w](const SeriesRow& r, const Stepper& s) {
+      w.sample_steps.push_back(s.step_count());
+      w.rows_are_the_states = w.rows_are_the_states && r[col::T] == s.time();
+    };
+    cb.event = [&w](const CollisionEvent& e, const Stepper&) {
+      if (e.phase != PhaseEvent::None) w.phases.push_back(e.phase);
+    };
+    cb.checkpoint = [&w](const Stepper& s, bool stopping) { w.checkpoints.emplace_back(s.step_count(), stopping); };
+    cb.resumed = [&w](const std::string&, const CollisionProgress& p) { w.resumed_at.push_back(p.step); };
+    cb.progress = [&w](const CollisionProgress& p) {
+      EXPECT_GT(p.step, w.last_progress_step);
+      w.last_progress_step = p.step;
+      w.n_steps = p.n_steps;
+    };
+    return cb;
+  };
+  const std::size_t cut_at = 1000;
+  const fs::path cut = fresh_dir("callbacks-cut");
+  Watch first;
+  CollisionCallbacks cb = watching(first);
+  cb.stop = [&] { return first.sample_steps.size() == cut_at; };
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), cut.string(), cb), RunStatus::Interrupted);
+  ASSERT_EQ(first.sample_steps.size(), cut_at);
+  const int64_t cut_step = first.sample_steps.back();
+  ASSERT_EQ(first.checkpoints.size(), 1u);
+  EXPECT_EQ(first.checkpoints[0], std::make_pair(cut_step, true)) << "one checkpoint, the stop's, at the chosen sample";
+  EXPECT_TRUE(first.resumed_at.empty());
+  EXPECT_EQ(first.last_progress_step, cut_step);
+  ASSERT_FALSE(first.phases.empty()) << "cut before the contact: cut later";
+  EXPECT_EQ(first.phases.front(), PhaseEvent::Contact);
+  EXPECT_TRUE(first.rows_are_the_states);
+
+  Watch second;
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), cut.string(), watching(second)), RunStatus::Finished);
+  EXPECT_EQ(second.resumed_at, std::vector<int64_t>{cut_step});
+  ASSERT_FALSE(second.sample_steps.empty());
+  EXPECT_GT(second.sample_steps.front(), cut_step) << "no sample taken twice";
+  EXPECT_EQ(second.last_progress_step, second.n_steps);
+  EXPECT_TRUE(second.checkpoints.empty()) << "no periodic checkpoint in a run this short";
+  EXPECT_EQ(std::count(second.phases.begin(), second.phases.end(), PhaseEvent::Contact), 0);
+  EXPECT_TRUE(second.rows_are_the_states);
+  // One series row per sample seen, across the two calls, and the run is the uncut one.
+  EXPECT_EQ(lines_of(cut / "timeseries.csv").size(), 1 + first.sample_steps.size() + second.sample_steps.size());
+  EXPECT_EQ(file_text(cut / "timeseries.csv"), file_text(whole / "timeseries.csv"));
+  EXPECT_EQ(file_text(cut / "monomer_dissipation.csv"), file_text(whole / "monomer_dissipation.csv"));
+  EXPECT_EQ(physics_of(read_json(cut / "summary.json")), physics_of(read_json(whole / "summary.json")));
+}
+
 // A collision interrupted under the previous version (d9820ef: checkpoints as memory images, no
 // f_gro column, stop_when_separated instead of early ends) continues under this one (issue 17):
 // the checkpoint of a run cut half-way is rewritten as d9820ef wrote it, and the resumed run

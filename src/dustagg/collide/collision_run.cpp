@@ -22,7 +22,6 @@
 #include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/manifest.hpp"
-#include "dustagg/io/progress_line.hpp"
 #include "dustagg/io/team_record.hpp"
 #include "dustagg/io/vtk.hpp"
 
@@ -77,6 +76,14 @@ nlohmann::json collision_identity(const CollisionConfig& cfg, const CollisionInp
 
 RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, const std::string& dir,
                         const std::atomic<bool>& stop_requested, const StepperFactory& backend) {
+  CollisionCallbacks cb;
+  cb.stop = [&] { return stop_requested.load(); };
+  cb.backend = backend;
+  return run_collision(cfg, in, dir, cb);
+}
+
+RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, const std::string& dir,
+                        const CollisionCallbacks& cb) {
   const auto wall0 = std::chrono::steady_clock::now();
   const MaterialConstants mc = derive_constants(in.a.material);
   const nlohmann::json identity = collision_identity(cfg, in);
@@ -93,11 +100,20 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     R_agg += mc.r1;
   }
 
+  // Where the run stands, for the callbacks; `first_step` and `since` mark where this call began stepping.
+  auto progress_of = [&](const Stepper& s, int64_t first_step, std::chrono::steady_clock::time_point since) {
+    CollisionProgress p;
+    p.step = s.step_count();
+    p.n_steps = st.n_steps;
+    p.t_s = s.time() * mc.t_c_s;
+    p.t_end_s = st.t_end * mc.t_c_s;
+    p.steps_this_call = p.step - first_step;
+    p.wall_this_call_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+    return p;
+  };
   const bool resumed = read_run_checkpoint(ckpt, identity, st, state);
   if (resumed) {
-    if (cfg.progress)
-      fmt::print(stderr, "{}\n", resuming_message("the collision", ckpt, fmt::format("t = {:.4g} us (step {})",
-                                                                                   state.time() * mc.t_c_s * 1e6, state.step_count())));
+    if (cb.resumed) cb.resumed(ckpt, progress_of(state, state.step_count(), std::chrono::steady_clock::now()));
   } else {
     // Independent random orientations of the two bodies (PHYSICS.md 7, A8), from the run seed.
     Rng rng(cfg.seed);
@@ -136,7 +152,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     st.rules = rules;
   }
   // From here on the run sees its state through the backend seam only.
-  const std::unique_ptr<Stepper> stepper = backend ? backend(std::move(state)) : std::make_unique<System>(std::move(state));
+  const std::unique_ptr<Stepper> stepper = cb.backend ? cb.backend(std::move(state)) : std::make_unique<System>(std::move(state));
   Stepper& sys = *stepper;
   fs::create_directories(fs::path(dir) / "snapshots");  // after the backend started: a refused --device leaves nothing
   StepTimers driver_time;  // the driver's own share: analysis and output
@@ -174,7 +190,8 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     if (fired.bounce) st.bounce_at = SettleRecord{s.t, r[FGRO], sys.step_count(), now->kind};
     if (fired.bound) st.bound_at = SettleRecord{s.t, r[FGRO], sys.step_count(), now->kind};
     if (cfg.early_end == EarlyEnd::On && fired.any()) st.ended_early = true;
-    switch (st.tracker.feed(s.t, s.delta_agg, s.ddelta_agg, s.K_agg, s.contacts_between)) {
+    const PhaseEvent phase = st.tracker.feed(s.t, s.delta_agg, s.ddelta_agg, s.K_agg, s.contacts_between);
+    switch (phase) {
       case PhaseEvent::Contact: st.at_contact = monomer_dissipation(sys); st.at_mc = st.at_contact; break;
       case PhaseEvent::NewMaxCompression:
         st.at_mc = monomer_dissipation(sys);
@@ -184,13 +201,15 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
       case PhaseEvent::Return: write_mc_snapshot(); break;
       case PhaseEvent::None: break;
     }
+    if (cb.sample) cb.sample(r, sys);
+    if (cb.event && (phase != PhaseEvent::None || fired.any())) cb.event({phase, fired, st.ended_early}, sys);
   };
   if (!resumed) sample();
 
   auto t_last_ckpt = std::chrono::steady_clock::now();
   const int64_t step0 = sys.step_count();
-  ProgressLine line("collide");
-  auto checkpoint = [&] {
+  const auto stepping0 = std::chrono::steady_clock::now();
+  auto checkpoint = [&](bool stopping) {
     ScopedTimer timer(driver_time.output);
     const auto now = std::chrono::steady_clock::now();
     const double wall = st.wall_s + std::chrono::duration<double>(now - wall0).count();
@@ -200,6 +219,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     write_mc_snapshot();
     write_timeseries((fs::path(dir) / "timeseries.csv").string(), st, mc);
     t_last_ckpt = now;
+    if (cb.checkpoint) cb.checkpoint(sys, stopping);
   };
 
   // Steps up to the next one after which something has to happen (a sample, a snapshot, the
@@ -226,10 +246,8 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     return std::max<int64_t>(chunk, 1);
   };
   while (sys.step_count() < st.n_steps) {
-    if (stop_requested.load()) {
-      checkpoint();
-      line.finish();
-      if (cfg.progress) fmt::print(stderr, "interrupted at step {}: checkpoint written; rerun the same command to resume\n", sys.step_count());
+    if (cb.stop && cb.stop()) {
+      checkpoint(true);
       return RunStatus::Interrupted;
     }
     sys.run(steps_to_next_event());
@@ -248,15 +266,9 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     }
     if (st.ended_early) break;
     const auto now = std::chrono::steady_clock::now();
-    if (std::chrono::duration<double>(now - t_last_ckpt).count() > cfg.checkpoint_every_s) checkpoint();
-    if (cfg.progress) {
-      const double rate = static_cast<double>(k - step0) / std::max(1e-9, line.elapsed_s());
-      line.update(fmt::format("t = {:.4g} / {:.4g} us ({:.1f}%), {:.0f} steps/s, ETA {}", sys.time() * mc.t_c_s * 1e6,
-                              st.t_end * mc.t_c_s * 1e6, 100.0 * k / st.n_steps, rate,
-                              format_duration((st.n_steps - k) / rate)));
-    }
+    if (std::chrono::duration<double>(now - t_last_ckpt).count() > cfg.checkpoint_every_s) checkpoint(false);
+    if (cb.progress) cb.progress(progress_of(sys, step0, stepping0));
   }
-  line.finish();
   write_mc_snapshot();
 
   // Final outputs.

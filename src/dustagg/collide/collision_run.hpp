@@ -2,13 +2,18 @@
 // One collision of two aggregates, end to end (PHYSICS.md 7, 8.1, 8.5, 8.6): placement, the run to
 // t_end with energetics sampled along the way, phase detection, per-monomer dissipation maps,
 // outcome, and every output in the run directory, written atomically. Checkpoints periodically
-// and when asked to stop, and resumes bit for bit.
+// and when asked to stop, and resumes bit for bit. The caller steers and watches it through
+// callbacks, as the compression's (build/compress.hpp).
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
+#include "dustagg/collide/phases.hpp"
+#include "dustagg/collide/run_summary.hpp"
+#include "dustagg/collide/settle_rules.hpp"
 #include "dustagg/engine/stepper.hpp"
 #include "dustagg/io/aggregate_file.hpp"
 
@@ -33,6 +38,8 @@ struct CollisionConfig {
   int64_t snapshot_every = 0;      // steps between extra .vtp snapshots; 0: none
   double checkpoint_every_s = 600; // wall seconds between checkpoints
   EarlyEnd early_end = EarlyEnd::Off;  // settled-outcome early ends (docs/collisions.md)
+  // The stage's progress line and resume/interruption notes (tasks/collide_stage.cpp); the
+  // driver itself prints nothing (CollisionCallbacks).
   bool progress = true;
 };
 
@@ -43,13 +50,54 @@ struct CollisionInputs {
   std::string path_a, path_b;
 };
 
+// Where a collision stands, for whoever watches it (times in seconds).
+struct CollisionProgress {
+  int64_t step = 0, n_steps = 0;  // steps done in all, and to t_end
+  double t_s = 0, t_end_s = 0;
+  int64_t steps_this_call = 0;     // stepped since this call began stepping (a resumed run: since its checkpoint)
+  double wall_this_call_s = 0;     // wall seconds since then
+};
+
+// What happened at a sample besides the sample itself: a phase boundary of the tracker
+// (collide/phases.hpp) and the settle rules that fired there (collide/settle_rules.hpp).
+struct CollisionEvent {
+  PhaseEvent phase = PhaseEvent::None;
+  SettleRules::Fired fired;
+  bool ends_run = false;  // --early-end on, and a rule fired: this sample is the run's last
+};
+
+// How the caller steers and watches a collision. Every member may be empty. The driver prints
+// nothing itself: the commands' progress line and notes are these hooks (tasks/console.hpp
+// show_collision_progress), and a test can watch a run or stop it at a chosen sample with them.
+struct CollisionCallbacks {
+  // Asked before each stretch of steps (the steps up to the next sample, snapshot or footnote
+  // time); true: the driver writes a checkpoint and returns Interrupted.
+  std::function<bool()> stop;
+  // What steps the collision (engine/stepper.hpp; empty: the CPU engine). The driver measures,
+  // samples and checkpoints the run through the Stepper views only, so any backend runs it and a
+  // checkpoint written on one continues on another. `collide --device gpu` passes the CUDA
+  // backend, the tests the reference stepper.
+  StepperFactory backend;
+  // A checkpoint of the directory is continued (its file, where it stands), before any step.
+  std::function<void(const std::string& checkpoint, const CollisionProgress&)> resumed;
+  // After each energetics sample is recorded: its series row (code units, the columns of
+  // collide/run_summary.hpp) and the state it was measured on. Then `event`, if anything happened.
+  std::function<void(const SeriesRow&, const Stepper&)> sample;
+  std::function<void(const CollisionEvent&, const Stepper&)> event;
+  // After each checkpoint is written: periodic ones (stopping = false) and the one of a stop
+  // (stopping = true; the driver returns Interrupted next).
+  std::function<void(const Stepper&, bool stopping)> checkpoint;
+  // After each stretch of steps and what the driver did at its end (sample, snapshot, checkpoint).
+  std::function<void(const CollisionProgress&)> progress;
+};
+
 // Runs (or resumes, when DIR holds a matching checkpoint) and writes DIR/summary.json etc.
 RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, const std::string& dir,
+                        const CollisionCallbacks& cb);
+// The same, stopped by a flag (as the signal handler sets it) and stepped by `backend`, watched by
+// nobody.
+RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, const std::string& dir,
                         const std::atomic<bool>& stop_requested, const StepperFactory& backend = {});
-// `backend`: what steps the collision (engine/stepper.hpp); the driver measures, samples and
-// checkpoints the run through the Stepper views only, so any backend runs it and a checkpoint
-// written on one continues on another. `collide --device gpu` passes the CUDA backend, the tests
-// the reference stepper.
 
 // The identity of a run: what must match for a checkpoint or an existing directory to be reused.
 nlohmann::json collision_identity(const CollisionConfig& cfg, const CollisionInputs& in);

@@ -2,12 +2,35 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "dustagg/engine/thread_budget.hpp"
+#include "dustagg/io/checkpoint_file.hpp"
 
 namespace dustagg {
 
-void report_interrupted(const std::string& where) {
-  fmt::print(stderr, "\ninterrupted at {}: checkpoint written; rerun the same command to resume\n", where);
+namespace {
+std::string interrupted_note(const std::string& where) {
+  return fmt::format("interrupted at {}: checkpoint written; rerun the same command to resume", where);
+}
+}  // namespace
+
+void report_interrupted(const std::string& where) { fmt::print(stderr, "\n{}\n", interrupted_note(where)); }
+
+void show_collision_progress(CollisionCallbacks& cb, ProgressLine& line) {
+  cb.resumed = [](const std::string& checkpoint, const CollisionProgress& p) {
+    fmt::print(stderr, "{}\n", resuming_message("the collision", checkpoint, fmt::format("t = {:.4g} us (step {})", p.t_s * 1e6, p.step)));
+  };
+  cb.progress = [&line](const CollisionProgress& p) {
+    const double rate = static_cast<double>(p.steps_this_call) / std::max(1e-9, p.wall_this_call_s);
+    line.update(fmt::format("t = {:.4g} / {:.4g} us ({:.1f}%), {:.0f} steps/s, ETA {}", p.t_s * 1e6, p.t_end_s * 1e6,
+                            100.0 * p.step / p.n_steps, rate, format_duration((p.n_steps - p.step) / rate)));
+  };
+  cb.checkpoint = [&line](const Stepper& sys, bool stopping) {
+    if (!stopping) return;
+    line.finish();
+    fmt::print(stderr, "{}\n", interrupted_note(fmt::format("step {}", sys.step_count())));
+  };
 }
 
 std::string timing_breakdown(const StepTimers& t) {
