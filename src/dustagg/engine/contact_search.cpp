@@ -97,7 +97,10 @@ std::size_t System::list_entry(int32_t i, int32_t j) const {
 // The bonded flags of the list's pairs that are in the contact table (the near list follows).
 // Each contact sets its own entry: the parts write distinct bytes.
 void System::mark_bonded() {
-  bonded_.assign(neighbors_.pair_count(), 0);
+  // Placed by the particles' parts, as the rows of the list are (first_touch.hpp).
+  std::vector<std::size_t> rows = particle_parts();
+  for (std::size_t& b : rows) b = b < particles_.size() ? neighbors_.begin(b) : neighbors_.pair_count();
+  fill_on_parts(bonded_, neighbors_.pair_count(), rows, uint8_t{0});
   const auto* pair = contacts_.pair.data();
   const std::size_t nc = contacts_.size();
   const int nparts = team_size();

@@ -149,14 +149,15 @@ void System::rebuild_adjacency() {
   border_parts_ = 0;
   const std::size_t n = particles_.size(), nc = contacts_.size();
   ++counters_.adjacency_rebuilds;
-  adj_count_.assign(n, 0);
+  const std::vector<std::size_t> parts = particle_parts();
+  fill_on_parts(adj_count_, n, parts, uint16_t{0});
   for (const auto& p : contacts_.pair) { ++adj_count_[static_cast<std::size_t>(p[0])]; ++adj_count_[static_cast<std::size_t>(p[1])]; }
   const std::size_t most = n ? *std::max_element(adj_count_.begin(), adj_count_.end()) : 0;
   adj_width_ = std::max<std::size_t>(kMinAdjacencyWidth, most + kAdjacencySlack);
   if (adj_width_ > 0xFFFF) throw std::length_error("a monomer with more than 65535 contacts");
   std::fill(adj_count_.begin(), adj_count_.end(), uint16_t{0});
-  adj_.assign(n * adj_width_, 0);
-  adj_.shrink_to_fit();
+  if (adj_.size() != n * adj_width_) adj_ = FirstTouchVector<uint32_t>();  // no more memory than the rows need
+  fill_on_parts(adj_, n * adj_width_, parts, uint32_t{0}, adj_width_);
   for (std::size_t c = 0; c < nc; ++c) {
     const auto i = static_cast<std::size_t>(contacts_.pair[c][0]), j = static_cast<std::size_t>(contacts_.pair[c][1]);
     adj_[i * adj_width_ + adj_count_[i]++] = static_cast<uint32_t>(c << 1);

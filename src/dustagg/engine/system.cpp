@@ -60,8 +60,9 @@ void System::initialize() {
   clear_shifts_if_open();
   particle_books_.resize(n);
   torque_new_.assign(n, Vec3{});
-  border_.assign(n, 0);
   const int nparts = team_size();
+  prepare_scratch(nparts);  // this state's parts, which place the arrays made below
+  fill_on_parts(border_, n, particle_bounds_, uint8_t{0});
   {
     ScopedTimer t(timers_.neighbor);
     neighbors_.invalidate();
@@ -85,7 +86,8 @@ void System::resume() {
   clear_shifts_if_open();
   particle_books_.resize(n);
   torque_new_.assign(n, Vec3{});
-  border_.assign(n, 0);
+  prepare_scratch(team_size());  // this state's parts, which place the arrays made below
+  fill_on_parts(border_, n, particle_bounds_, uint8_t{0});
   neighbors_.invalidate();
   rebuild_adjacency();
 }

@@ -7,6 +7,7 @@
 #include "dustagg/engine/box.hpp"
 #include "dustagg/engine/deterministic_sum.hpp"
 #include "dustagg/engine/contact_table.hpp"
+#include "dustagg/engine/first_touch.hpp"
 #include "dustagg/engine/observables.hpp"
 #include "dustagg/engine/neighbor_list.hpp"
 #include "dustagg/engine/particles.hpp"
@@ -155,6 +156,9 @@ class System final : public Stepper {
   int govern_team();
   void clear_shifts_if_open();
   void prepare_scratch(int nth);
+  // The particles' parts of this step, or equal parts of the team where the step has none for the
+  // particles there are now: what the per-particle arrays are first written by (first_touch.hpp).
+  std::vector<std::size_t> particle_parts() const;
   template <bool kCorrectFirst>
   void predict(int nth);
   void mark_border(std::size_t lo, std::size_t hi, int nt, ThreadScratch& scratch);
@@ -204,7 +208,9 @@ class System final : public Stepper {
   // recomputed where needed rather than stored.
   std::size_t parallel_min_ = kParallelMin;
   std::vector<Vec3> torque_new_;
-  std::vector<uint8_t> border_;  // 1: the particle's contacts span two threads' contact ranges
+  // The step's arrays that only the engine sees are placed by the parts that use them
+  // (engine/first_touch.hpp); torque_new_ trades places with particles_.torque, a Particles array.
+  FirstTouchVector<uint8_t> border_;  // 1: the particle's contacts span two threads' contact ranges
   int border_parts_ = 0;  // team size for which border_ and the scratch border lists hold; 0: stale
   static constexpr uint32_t kNoSlot = 0xFFFFFFFFu;
   std::vector<uint32_t> border_slot_;  // per contact: its index in the merged border loads, or kNoSlot
@@ -217,13 +223,13 @@ class System final : public Stepper {
   std::vector<ThreadScratch> scratch_;
   // Adjacency rows of adj_width_ entries; adj_count_[i] of them used.
   std::size_t adj_width_ = 0;
-  std::vector<uint16_t> adj_count_;
-  std::vector<uint32_t> adj_;
+  FirstTouchVector<uint16_t> adj_count_;
+  FirstTouchVector<uint32_t> adj_;
   // Per neighbour-list entry: kBonded when that pair is in the contact table (only the others can
   // touch anew), kNear when it is in near_. Recomputed at every list build, updated with every
   // created or broken contact.
   static constexpr uint8_t kBonded = 1, kNear = 2;
-  std::vector<uint8_t> bonded_;
+  FirstTouchVector<uint8_t> bonded_;
   // The unbonded pairs of the neighbour list within touching + near_skin_ at the near list's build,
   // plus the pairs unbonded since: the only ones that can touch until travel (a bound on how far
   // any particle has moved since) reaches half the skin. The per-step search for new contacts

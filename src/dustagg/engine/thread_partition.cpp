@@ -49,8 +49,17 @@ void System::prepare_scratch(int nparts) {
     particle_bounds_[static_cast<std::size_t>(k)] = b;
   }
   particle_bounds_[static_cast<std::size_t>(nparts)] = n;
-  if (border_.size() != n) border_.assign(n, 0);
+  if (border_.size() != n) fill_on_parts(border_, n, particle_bounds_, uint8_t{0});
   if (torque_new_.size() != n) torque_new_.assign(n, Vec3{});
+}
+
+std::vector<std::size_t> System::particle_parts() const {
+  const std::size_t n = particles_.size();
+  if (particle_bounds_.size() >= 2 && particle_bounds_.back() == n) return particle_bounds_;
+  const int nparts = team_size();
+  std::vector<std::size_t> b(static_cast<std::size_t>(nparts) + 1);
+  for (int k = 0; k <= nparts; ++k) b[static_cast<std::size_t>(k)] = part(n, k, nparts);
+  return b;
 }
 
 // Flags the particles [lo, hi) whose contacts fall into two parts' contact ranges: their loads are
