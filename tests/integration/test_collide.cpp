@@ -261,11 +261,11 @@ std::vector<std::string> lines_of(const fs::path& p) {
 // with no signal and no clock. Cut at the 1000th of ~2000 samples (past the contact), the run
 // resumes from exactly there and ends as the uncut run does: summary and series.
 TEST(Collide, CallbacksWatchARunAndStopItAtAChosenSample) {
-  const std::string path = make_sphere_file("s6cb.agg", 6, 0.5, 13);
   const CollisionConfig cfg = short_config(3.0);
-  std::atomic<bool> go{false};
+  const std::string path = make_sphere_file("s6cb.agg", 6, 0.5, 13);
+  CollisionCallbacks plain;
   const fs::path whole = fresh_dir("callbacks-whole");
-  ASSERT_EQ(run_collision(cfg, inputs_for(path), whole.string(), go), RunStatus::Finished);
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), whole.string(), plain), RunStatus::Finished);
 
   struct Watch {
     std::vector<int64_t> sample_steps;  // the step of each sample seen
