@@ -38,8 +38,8 @@ struct CollisionConfig {
   int64_t snapshot_every = 0;      // steps between extra .vtp snapshots; 0: none
   double checkpoint_every_s = 600; // wall seconds between checkpoints
   EarlyEnd early_end = EarlyEnd::Off;  // settled-outcome early ends (docs/collisions.md)
-  // The stage's progress line and resume/interruption notes (tasks/collide_stage.cpp); the
-  // driver itself prints nothing (CollisionCallbacks).
+  // The progress line and the resume/interruption notes, which the collide stage and the Python
+  // bindings hook in (tasks/console.hpp show_collision_progress); the driver prints nothing.
   bool progress = true;
 };
 
@@ -87,7 +87,8 @@ struct CollisionCallbacks {
   // After each checkpoint is written: periodic ones (stopping = false) and the one of a stop
   // (stopping = true; the driver returns Interrupted next).
   std::function<void(const Stepper&, bool stopping)> checkpoint;
-  // After each stretch of steps and what the driver did at its end (sample, snapshot, checkpoint).
+  // After each stretch of steps and what the driver did at its end (sample, snapshot, checkpoint),
+  // but for the sample that ends a run early.
   std::function<void(const CollisionProgress&)> progress;
 };
 
