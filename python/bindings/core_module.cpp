@@ -48,12 +48,7 @@ bool collide(const std::string& a, const std::string& b, const std::string& out,
   std::exception_ptr failure;
   std::thread worker([&] {
     try {
-      dustagg::CollisionCallbacks cb;
-      cb.stop = [&] { return stop.load(); };
-      dustagg::ProgressLine line("collide");
-      if (cfg.progress) dustagg::show_collision_progress(cb, line);
-      status = dustagg::run_collision(cfg, in, out, cb);
-      line.finish();
+      status = dustagg::run_collision_on_console(cfg, in, out, stop);
     } catch (...) {
       failure = std::current_exception();
     }

@@ -50,13 +50,7 @@ RunStatus run_collide(const CollideRequest& req, const std::atomic<bool>& stop, 
     fs::remove(summary);
   }
   if (req.force) remove_checkpoint((fs::path(req.output) / "checkpoint.bin").string());
-  CollisionCallbacks cb;
-  cb.stop = [&] { return stop.load(); };
-  cb.backend = backend;
-  ProgressLine line("collide");
-  if (req.cfg.progress) show_collision_progress(cb, line);
-  const RunStatus st = run_collision(req.cfg, in, req.output, cb);
-  line.finish();
+  const RunStatus st = run_collision_on_console(req.cfg, in, req.output, stop, backend);
   if (st == RunStatus::Interrupted) return st;
   print_timing_breakdown(summary.string());
   fmt::print("{}\n", summary.string());

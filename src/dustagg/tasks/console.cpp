@@ -33,6 +33,18 @@ void show_collision_progress(CollisionCallbacks& cb, ProgressLine& line) {
   };
 }
 
+RunStatus run_collision_on_console(const CollisionConfig& cfg, const CollisionInputs& in, const std::string& dir,
+                                   const std::atomic<bool>& stop, const StepperFactory& backend) {
+  CollisionCallbacks cb;
+  cb.stop = [&stop] { return stop.load(); };
+  cb.backend = backend;
+  ProgressLine line("collide");
+  if (cfg.progress) show_collision_progress(cb, line);
+  const RunStatus st = run_collision(cfg, in, dir, cb);
+  line.finish();
+  return st;
+}
+
 std::string timing_breakdown(const StepTimers& t) {
   const double total = t.total();
   auto part = [&](double v) { return fmt::format("{:.3g} s ({:.0f}%)", v, total > 0 ? 100 * v / total : 0.0); };
