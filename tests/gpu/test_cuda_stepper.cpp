@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -122,7 +123,7 @@ struct FieldDifference {
   double max_rel = 0;
   std::size_t bit_equal = 0;
 };
-FieldDifference compare_field(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+FieldDifference compare_field(std::span<const Vec3> a, std::span<const Vec3> b) {
   FieldDifference out;
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a[i] == b[i]) { ++out.bit_equal; continue; }

@@ -4,14 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <span>
 #include <vector>
 
 #include "dustagg/engine/stepper.hpp"
 
 namespace dustagg::tsupport {
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+template <class T, class A, class B>
+bool same_bits(const std::vector<T, A>& a, const std::vector<T, B>& b) {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 inline bool same_bits(const ChannelEnergy& a, const ChannelEnergy& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -19,7 +20,7 @@ inline bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a)
 inline bool same_bits(const ContactLoad& a, const ContactLoad& b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 // The index of the first particle whose entry of `a` and `b` differ, or -1.
-inline long first_difference(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+inline long first_difference(std::span<const Vec3> a, std::span<const Vec3> b) {
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
     if (std::memcmp(&a[i], &b[i], sizeof(Vec3)) != 0) return static_cast<long>(i);
   return a.size() == b.size() ? -1 : static_cast<long>(std::min(a.size(), b.size()));

@@ -18,8 +18,8 @@ namespace dustagg::tsupport {
 // contacts' loads before the monomers' books).
 template <class T>
 inline void put(std::ostream& o, const T& v) { o.write(reinterpret_cast<const char*>(&v), sizeof(T)); }
-template <class T>
-inline void put_vec(std::ostream& o, const std::vector<T>& v) {
+template <class T, class Alloc>
+inline void put_vec(std::ostream& o, const std::vector<T, Alloc>& v) {
   put<uint64_t>(o, v.size());
   o.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(T)));
 }

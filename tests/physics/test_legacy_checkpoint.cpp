@@ -39,7 +39,7 @@ OldRun old_run(const System& sys) {
   OldRun r;
   r.header = {{"identity", {{"v_imp_m_s", 5.0}, {"seed", 1}, {"stop_when_separated", false}}},
               {"t_end", 400.0}, {"n_steps", 4000}, {"rows", {{0.0, 1.5, -2.0}}}, {"wall_s", 12.5}};
-  r.x0 = sys.particles().x;
+  r.x0.assign(sys.particles().x.begin(), sys.particles().x.end());
   r.at_contact = sys.particle_books();
   return r;
 }

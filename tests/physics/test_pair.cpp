@@ -34,7 +34,7 @@ TEST(StaticPair, StaysPutAtEquilibrium) {
   // Item 5: d = 2 r1 - delta0 at rest: drift < 1e-10 delta_c after 1e4 steps (dt = 0.1, the default).
   System sys = make_pair(2 * ice_params().r1 - jkr::kDelta0, 0.1);
   ASSERT_EQ(sys.contacts().size(), 1u);
-  const std::vector<Vec3> x0 = sys.particles().x;
+  const FirstTouchVector<Vec3> x0 = sys.particles().x;
   double drift = 0;
   for (int k = 0; k < 10000; ++k) {
     sys.step();

@@ -1,8 +1,9 @@
 #include "dustagg/build/compress.hpp"
 
 #include <algorithm>
-#include <memory>
 #include <cmath>
+#include <memory>
+#include <span>
 #include <stdexcept>
 #include <unordered_set>
 
@@ -20,7 +21,7 @@ uint64_t pair_key(int32_t a, int32_t b) {
   return (static_cast<uint64_t>(static_cast<uint32_t>(a)) << 32) | static_cast<uint32_t>(b);
 }
 
-std::vector<Vec3> wrapped(const std::vector<Vec3>& x, double L) {
+std::vector<Vec3> wrapped(std::span<const Vec3> x, double L) {
   std::vector<Vec3> w(x.size());
   for (std::size_t i = 0; i < x.size(); ++i)
     for (int k = 0; k < 3; ++k) w[i][k] = x[i][k] - L * std::floor(x[i][k] / L);
@@ -140,7 +141,7 @@ double first_image_contact_side(const Aggregate& cell, double r1) {
   // image at L0, e = -s/|s|, travel tau, so L = L0 - tau/|s|). The first touch is the largest L
   // over the shifts; |s_k| <= 2 covers every L above a quarter of the aggregate's extent.
   double best = 0;
-  const std::vector<Vec3>& x = cell.particles.x;
+  const std::span<const Vec3> x = cell.particles.x;
   std::vector<Vec3> image(x.size());
   for (int sx = -2; sx <= 2; ++sx)
     for (int sy = -2; sy <= 2; ++sy)

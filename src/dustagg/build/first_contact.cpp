@@ -5,7 +5,7 @@
 
 namespace dustagg {
 
-std::optional<FirstContact> first_contact(const std::vector<Vec3>& xa, const std::vector<Vec3>& xb, const Vec3& e,
+std::optional<FirstContact> first_contact(std::span<const Vec3> xa, std::span<const Vec3> xb, const Vec3& e,
                                           double r1) {
   // Orthonormal basis (u, w) of the plane normal to e.
   const Vec3 helper = std::abs(e.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};

@@ -3,6 +3,7 @@
 // monomer of B touches one of A (centre distance 2 r1). O(N) with a 2-D grid on the plane normal
 // to e. Used by BCCA and to place colliding bodies.
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "dustagg/physics/vec3.hpp"
@@ -15,7 +16,7 @@ struct FirstContact {
   int32_t b;    // touching monomer of B
 };
 
-std::optional<FirstContact> first_contact(const std::vector<Vec3>& xa, const std::vector<Vec3>& xb, const Vec3& e,
+std::optional<FirstContact> first_contact(std::span<const Vec3> xa, std::span<const Vec3> xb, const Vec3& e,
                                           double r1);
 
 }  // namespace dustagg

@@ -139,7 +139,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     st.K_ini = 0.25 * (2.0 * n1 * n2 / static_cast<double>(n1 + n2)) * tb.v_rel * tb.v_rel;
     st.U0 = b0.elastic.normal;
     st.E0 = b0.total();
-    st.x0 = state.particles().x;
+    st.x0.assign(state.particles().x.begin(), state.particles().x.end());
   }
   // The settle rules' constants (a checkpoint holds only where they stand): the monomer radius,
   // and bound_joined's wait, a tenth of t_end (docs/collisions.md).

@@ -61,11 +61,13 @@ class Buffer {
     p_ = q;
     cap_ = cap;
   }
-  void upload(const std::vector<T>& v) {
+  template <class Alloc>
+  void upload(const std::vector<T, Alloc>& v) {
     reserve(v.size(), false);
     if (!v.empty()) check(cudaMemcpy(p_, v.data(), v.size() * sizeof(T), cudaMemcpyHostToDevice), "upload");
   }
-  void download(std::vector<T>& v, std::size_t n) const {
+  template <class Alloc>
+  void download(std::vector<T, Alloc>& v, std::size_t n) const {
     v.resize(n);
     if (n) check(cudaMemcpy(v.data(), p_, n * sizeof(T), cudaMemcpyDeviceToHost), "download");
   }

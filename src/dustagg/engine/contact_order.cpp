@@ -13,7 +13,7 @@ namespace dustagg {
 // 3% of a two-thread run). Here: the contacts out of order with a neighbour are set aside, the
 // rest checked to be in order, the few sorted and merged back, O(n + k log k). Any input is
 // handled: if the rest is not in order after all, everything is sorted.
-std::vector<uint32_t> canonical_order(const std::vector<std::array<int32_t, 2>>& pairs) {
+std::vector<uint32_t> canonical_order(std::span<const std::array<int32_t, 2>> pairs) {
   const std::size_t n = pairs.size();
   std::vector<uint64_t> key(n);
   for (std::size_t c = 0; c < n; ++c) {

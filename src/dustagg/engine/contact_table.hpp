@@ -1,6 +1,7 @@
 #pragma once
 // The contact table: every live contact with its full history (PHYSICS.md 2.4-2.7), its periodic
-// image shift and its own cumulative dissipation. Stored per quantity, indexed by contact.
+// image shift and its own cumulative dissipation. Stored per quantity, indexed by contact, in
+// arrays the engine can place on its threads (first_touch.hpp).
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "dustagg/engine/box.hpp"
+#include "dustagg/engine/first_touch.hpp"
 #include "dustagg/physics/contact_law.hpp"
 
 namespace dustagg {
@@ -18,10 +20,10 @@ inline std::pair<int32_t, int32_t> pair_order_key(const std::array<int32_t, 2>& 
 }
 
 struct ContactTable {
-  std::vector<std::array<int32_t, 2>> pair;  // (i, j), i < j not required
-  std::vector<ContactState> state;           // pointers, previous normal, twist angle
-  std::vector<ImageShift> shift;             // r_ij = x_i - x_j - L s_ij
-  std::vector<ChannelEnergy> dissipated;     // cumulative dissipation booked in this contact
+  FirstTouchVector<std::array<int32_t, 2>> pair;  // (i, j), i < j not required
+  FirstTouchVector<ContactState> state;           // pointers, previous normal, twist angle
+  FirstTouchVector<ImageShift> shift;             // r_ij = x_i - x_j - L s_ij
+  FirstTouchVector<ChannelEnergy> dissipated;     // cumulative dissipation booked in this contact
 
   std::size_t size() const { return pair.size(); }
   void add(int32_t i, int32_t j, const ContactState& s, const ImageShift& sh = {0, 0, 0}) {

@@ -3,8 +3,9 @@
 // page on the node of the thread that first writes it; std::vector value-initialises new
 // elements on the thread that resizes it, so all of a big array's pages would sit on that one
 // thread's node and the other sockets' threads would reach them over the interconnect at every
-// step. FirstTouchVector's allocator leaves new elements unwritten (its element types are plain
-// data), and fill_on_parts has each part of the team write its own range first: the same parts
+// step. FirstTouchVector behaves as std::vector everywhere except inside fill_on_parts and
+// place_on_parts: there its allocator leaves the new elements unwritten (its element types are
+// plain data) and each part of the team writes its own range first, the same parts
 // (engine/parts.hpp on_parts, part k on thread k) as the step's loops over those elements.
 #include <algorithm>
 #include <cstddef>
@@ -17,6 +18,19 @@
 #include "dustagg/engine/parts.hpp"
 
 namespace dustagg {
+
+namespace first_touch_detail {
+// Set on the thread that resizes inside fill_on_parts/place_on_parts, and only there: every other
+// resize and emplace_back value-initialises, as std::vector's would, so code that relies on new
+// elements being zero (or their members' defaults) is unaffected by the array's type.
+inline thread_local bool leave_unwritten = false;
+struct LeaveUnwritten {
+  LeaveUnwritten() { leave_unwritten = true; }
+  ~LeaveUnwritten() { leave_unwritten = false; }
+  LeaveUnwritten(const LeaveUnwritten&) = delete;
+  LeaveUnwritten& operator=(const LeaveUnwritten&) = delete;
+};
+}  // namespace first_touch_detail
 
 template <class T>
 struct FirstTouchAllocator : std::allocator<T> {
@@ -31,9 +45,12 @@ struct FirstTouchAllocator : std::allocator<T> {
   struct rebind {
     using other = FirstTouchAllocator<U>;
   };
-  // resize() of a vector constructs its new elements with no value: nothing is written.
+  // resize() and emplace_back() construct new elements with no value: inside the placing
+  // functions nothing is written, elsewhere the element is value-initialised.
   template <class U>
-  void construct(U*) noexcept {}
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    if (!first_touch_detail::leave_unwritten) ::new (static_cast<void*>(p)) U();
+  }
   template <class U, class... Args>
   void construct(U* p, Args&&... args) {
     ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
@@ -56,13 +73,38 @@ void fill_on_parts(FirstTouchVector<T>& a, std::size_t n, const std::vector<std:
     fresh.reserve(n);
     a.swap(fresh);
   }
-  a.resize(n);  // writes nothing (FirstTouchAllocator)
+  {
+    const first_touch_detail::LeaveUnwritten unwritten;
+    a.resize(n);  // writes nothing
+  }
   T* data = a.data();
   const int nparts = static_cast<int>(bounds.size()) - 1;
   engine_parts::on_parts(nparts, [&](int k) {
     const std::size_t lo = bounds[static_cast<std::size_t>(k)] * width, hi = bounds[static_cast<std::size_t>(k) + 1] * width;
     std::fill(data + lo, data + hi, value);
   });
+}
+
+// Moves the contents of `a` into memory first written by the parts: part k copies elements
+// [width bounds[k], width bounds[k+1]) (bounds as for fill_on_parts, ending at a.size() / width).
+// For arrays filled in one thread (a reader, a builder), before the step's parts stream over them.
+template <class T>
+void place_on_parts(FirstTouchVector<T>& a, const std::vector<std::size_t>& bounds, std::size_t width = 1) {
+  const std::size_t n = a.size();
+  FirstTouchVector<T> placed;
+  placed.reserve(a.capacity());
+  {
+    const first_touch_detail::LeaveUnwritten unwritten;
+    placed.resize(n);  // writes nothing
+  }
+  const T* from = a.data();
+  T* to = placed.data();
+  const int nparts = static_cast<int>(bounds.size()) - 1;
+  engine_parts::on_parts(nparts, [&](int k) {
+    const std::size_t lo = bounds[static_cast<std::size_t>(k)] * width, hi = bounds[static_cast<std::size_t>(k) + 1] * width;
+    std::copy(from + lo, from + hi, to + lo);
+  });
+  a.swap(placed);
 }
 
 }  // namespace dustagg

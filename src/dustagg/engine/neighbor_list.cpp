@@ -12,7 +12,7 @@
 
 namespace dustagg {
 
-bool NeighborList::needs_rebuild(const std::vector<Vec3>& x, const Box& box) const {
+bool NeighborList::needs_rebuild(std::span<const Vec3> x, const Box& box) const {
   if (!valid_ || x.size() != x_ref_.size()) return true;
   double max2 = 0;
   const std::size_t n = x.size();
@@ -45,7 +45,7 @@ constexpr uint32_t kRadix = 1u << kRadixBits;
 
 }  // namespace
 
-void NeighborList::sort_by_cell_on_team(const std::vector<Vec3>& x, std::size_t ncells, int nparts) {
+void NeighborList::sort_by_cell_on_team(std::span<const Vec3> x, std::size_t ncells, int nparts) {
   // The particles in ascending (cell, index) order, as the counting sort gives them, by a stable
   // LSD radix sort of the cell keys: in each pass every thread counts the digits of its contiguous
   // slice, the slices' places follow from the counts in (digit, thread) order, and every thread
@@ -108,7 +108,7 @@ void NeighborList::sort_by_cell_on_team(const std::vector<Vec3>& x, std::size_t 
   }
 }
 
-void NeighborList::build_brute_force(const std::vector<Vec3>& x, const Box& box) {
+void NeighborList::build_brute_force(std::span<const Vec3> x, const Box& box) {
   const std::size_t n = x.size();
   const double rc2 = (cutoff_ + skin_) * (cutoff_ + skin_);
   start_.assign(n + 1, 0);
@@ -120,11 +120,11 @@ void NeighborList::build_brute_force(const std::vector<Vec3>& x, const Box& box)
   }
 }
 
-void NeighborList::build(const std::vector<Vec3>& x, const Box& box) {
+void NeighborList::build(std::span<const Vec3> x, const Box& box) {
   const std::size_t n = x.size();
   const double range = cutoff_ + skin_;
   const double rc2 = range * range;
-  x_ref_ = x;
+  x_ref_.assign(x.begin(), x.end());
   L_ref_ = box.L;
   valid_ = true;
   ++builds_;

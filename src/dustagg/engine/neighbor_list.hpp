@@ -4,6 +4,7 @@
 // it, so rebuilding never loses contact history. The per-i ascending order makes the order in
 // which new contacts are created canonical: independent of when the list was last rebuilt.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "dustagg/engine/deterministic_sum.hpp"
@@ -25,8 +26,8 @@ class NeighborList {
 
   // True when a particle may have moved (or the periodic cell shrunk) enough that a pair now
   // closer than the cutoff could be missing.
-  bool needs_rebuild(const std::vector<Vec3>& x, const Box& box) const;
-  void build(const std::vector<Vec3>& x, const Box& box);
+  bool needs_rebuild(std::span<const Vec3> x, const Box& box) const;
+  void build(std::span<const Vec3> x, const Box& box);
   void invalidate() { valid_ = false; }
   bool valid() const { return valid_; }
   // Positions at the last build (for the displacement check fused into the integrator).
@@ -48,8 +49,8 @@ class NeighborList {
   static constexpr int kBinOnTeamMinThreads = 3;
 
  private:
-  void build_brute_force(const std::vector<Vec3>& x, const Box& box);
-  void sort_by_cell_on_team(const std::vector<Vec3>& x, std::size_t ncells, int nparts);
+  void build_brute_force(std::span<const Vec3> x, const Box& box);
+  void sort_by_cell_on_team(std::span<const Vec3> x, std::size_t ncells, int nparts);
   double cutoff_ = 0, skin_ = 0;
   std::size_t parallel_min_ = kParallelMin;
   int team_limit_ = 0;

@@ -1,21 +1,23 @@
 #pragma once
 // Particle state as structure of arrays: one contiguous array per quantity, streamed by the
-// integrator and gathered by index in the contact loop. Code units throughout.
+// integrator and gathered by index in the contact loop. Code units throughout. The arrays are
+// std::vectors whose pages the engine can place on its threads (first_touch.hpp).
 #include <cstdint>
 #include <vector>
 
+#include "dustagg/engine/first_touch.hpp"
 #include "dustagg/physics/vec3.hpp"
 
 namespace dustagg {
 
 struct Particles {
-  std::vector<Vec3> x;       // position
-  std::vector<Vec3> v;       // velocity
-  std::vector<Vec3> omega;   // angular velocity
-  std::vector<Vec3> force;   // force at the current time level
-  std::vector<Vec3> torque;  // torque at the current time level
-  std::vector<int32_t> id;   // stable identity, survives reordering and cutting
-  std::vector<uint8_t> body; // body of origin (1, 2 in collisions; 0 when unused)
+  FirstTouchVector<Vec3> x;       // position
+  FirstTouchVector<Vec3> v;       // velocity
+  FirstTouchVector<Vec3> omega;   // angular velocity
+  FirstTouchVector<Vec3> force;   // force at the current time level
+  FirstTouchVector<Vec3> torque;  // torque at the current time level
+  FirstTouchVector<int32_t> id;   // stable identity, survives reordering and cutting
+  FirstTouchVector<uint8_t> body; // body of origin (1, 2 in collisions; 0 when unused)
 
   std::size_t size() const { return x.size(); }
   void reserve(std::size_t n);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <span>
 #include <unordered_map>
 #include <utility>
 
@@ -33,7 +34,7 @@ void ReferenceStepper::run(int64_t nsteps) {
 // All pairs i < j that touch (d^2 <= touch_distance2), from cells of side >= 2 r1 searched anew
 // at every step; all pairs directly when the periodic cell is too small for three cells a side.
 std::vector<ReferenceStepper::Touching> ReferenceStepper::touching_pairs() const {
-  const std::vector<Vec3>& x = particles_.x;
+  const std::span<const Vec3> x = particles_.x;
   const auto n = static_cast<int32_t>(x.size());
   const double touch2 = touch_distance2(params_.r1);
   std::vector<Touching> out;
@@ -83,8 +84,8 @@ std::vector<ReferenceStepper::Touching> ReferenceStepper::touching_pairs() const
 void ReferenceStepper::step() {
   const ContactParams& p = params_;
   const std::size_t n = particles_.size();
-  std::vector<Vec3>&x = particles_.x, &v = particles_.v, &w = particles_.omega;
-  std::vector<Vec3>&f = particles_.force, &m = particles_.torque;
+  FirstTouchVector<Vec3>&x = particles_.x, &v = particles_.v, &w = particles_.omega;
+  FirstTouchVector<Vec3>&f = particles_.force, &m = particles_.torque;
   const double dt = dt_, hdt = 0.5 * dt, spin_c = hdt * (1.0 / p.I1);
   const double spin_m = dt / p.I1, rot_m = 0.5 * dt * dt * (1.0 / p.I1);
 
@@ -138,7 +139,7 @@ void ReferenceStepper::step() {
   }
 
   // 3. Loads summed per particle in contact order, the broken ones left out.
-  std::vector<Vec3> f_new(n), m_new(n);
+  FirstTouchVector<Vec3> f_new(n), m_new(n);
   auto add_load = [&](int32_t i, int32_t j, const ContactLoad& l) {
     f_new[i] += l.force1;
     m_new[i] += l.torque1;

@@ -20,7 +20,7 @@ uint64_t spread3(uint64_t v) {
 }
 }  // namespace
 
-std::vector<uint32_t> morton_order(const std::vector<Vec3>& x, double cell) {
+std::vector<uint32_t> morton_order(std::span<const Vec3> x, double cell) {
   const std::size_t n = x.size();
   if (n > 0xFFFFFFFFull) throw std::length_error("morton_order: more than 2^32 particles");
   if (!(cell > 0)) throw std::invalid_argument("morton_order: cell side must be positive");

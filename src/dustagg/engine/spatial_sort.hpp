@@ -5,6 +5,7 @@
 // positions; ties by index). Apply it to a state before a System is made from it (particle indices
 // change; Particles::id keeps each monomer's identity).
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "dustagg/engine/contact_table.hpp"
@@ -14,7 +15,7 @@ namespace dustagg {
 
 // order[k] = index of the particle that goes to position k. Positions are binned on cubes of side
 // `cell` (e.g. 2 r1) and the bins visited in Morton order.
-std::vector<uint32_t> morton_order(const std::vector<Vec3>& x, double cell);
+std::vector<uint32_t> morton_order(std::span<const Vec3> x, double cell);
 
 // Permutes every particle array by `order` (as returned by morton_order), renumbers the contacts
 // accordingly and sorts them by (first, second) particle, keeping each contact's state, shift,

@@ -62,6 +62,7 @@ void System::initialize() {
   torque_new_.assign(n, Vec3{});
   const int nparts = team_size();
   prepare_scratch(nparts);  // this state's parts, which place the arrays made below
+  place_on_team(nparts);
   fill_on_parts(border_, n, particle_bounds_, uint8_t{0});
   {
     ScopedTimer t(timers_.neighbor);
@@ -87,6 +88,7 @@ void System::resume() {
   particle_books_.resize(n);
   torque_new_.assign(n, Vec3{});
   prepare_scratch(team_size());  // this state's parts, which place the arrays made below
+  place_on_team(team_size());
   fill_on_parts(border_, n, particle_bounds_, uint8_t{0});
   neighbors_.invalidate();
   rebuild_adjacency();
@@ -114,7 +116,11 @@ void System::run(int64_t nsteps) {
     // whose loads are summed serially (sum_border_loads). Restoring the order on a fixed step
     // schedule keeps the results independent of the thread count and a resumed run identical to an
     // uninterrupted one.
-    if (step_ % kContactSortInterval == 0 && !contacts_sorted()) sort_contacts();
+    if (step_ % kContactSortInterval == 0) {
+      if (!contacts_sorted()) sort_contacts();
+      // Appends past the capacity moved the table into memory the event thread wrote first.
+      if (contacts_.pair.capacity() != placed_contact_capacity_) place_contacts_on_team(nparts);
+    }
     if (k + 1 < nsteps) {
       nparts = govern_team();
       prepare_scratch(nparts);

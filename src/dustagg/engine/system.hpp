@@ -159,6 +159,10 @@ class System final : public Stepper {
   // The particles' parts of this step, or equal parts of the team where the step has none for the
   // particles there are now: what the per-particle arrays are first written by (first_touch.hpp).
   std::vector<std::size_t> particle_parts() const;
+  // The particle and contact arrays were written by one thread (a reader, a builder, the events):
+  // moved into memory that the parts of this partition write first (first_touch.hpp).
+  void place_on_team(int nparts);
+  void place_contacts_on_team(int nparts);
   template <bool kCorrectFirst>
   void predict(int nth);
   void mark_border(std::size_t lo, std::size_t hi, int nt, ThreadScratch& scratch);
@@ -207,9 +211,11 @@ class System final : public Stepper {
   // particles_.torque, is needed until the correction). The predicted spin w^n + dt M^n / I1 is
   // recomputed where needed rather than stored.
   std::size_t parallel_min_ = kParallelMin;
-  std::vector<Vec3> torque_new_;
+  FirstTouchVector<Vec3> torque_new_;
   // The step's arrays that only the engine sees are placed by the parts that use them
-  // (engine/first_touch.hpp); torque_new_ trades places with particles_.torque, a Particles array.
+  // (engine/first_touch.hpp), as are the particle and contact arrays (place_on_team);
+  // torque_new_ trades places with particles_.torque at every step.
+  std::size_t placed_contact_capacity_ = 0;  // the contact arrays' capacity when last placed
   FirstTouchVector<uint8_t> border_;  // 1: the particle's contacts span two threads' contact ranges
   int border_parts_ = 0;  // team size for which border_ and the scratch border lists hold; 0: stale
   static constexpr uint32_t kNoSlot = 0xFFFFFFFFu;

@@ -130,4 +130,32 @@ void System::balance_parts(int nparts) {
   std::fill(balance_.contacts.begin(), balance_.contacts.end(), 0.0);
 }
 
+// On one thread everything already lies where that thread wrote it. Each array moves by part k
+// copying its own range, so that on a NUMA node its pages sit with the thread that streams them
+// at every step. Contents and order are unchanged: results do not depend on this.
+void System::place_on_team(int nparts) {
+  if (nparts <= 1) return;
+  const std::size_t n = particles_.size();
+  for (auto* a : {&particles_.x, &particles_.v, &particles_.omega, &particles_.force, &particles_.torque})
+    place_on_parts(*a, particle_bounds_);
+  place_on_parts(particles_.id, particle_bounds_);
+  place_on_parts(particles_.body, particle_bounds_);
+  fill_on_parts(torque_new_, n, particle_bounds_, Vec3{});
+  place_contacts_on_team(nparts);
+}
+
+// Equal shares of the table, near enough to the step's balanced parts for the pages' placement.
+void System::place_contacts_on_team(int nparts) {
+  placed_contact_capacity_ = contacts_.pair.capacity();
+  if (nparts <= 1) return;
+  const std::size_t nc = contacts_.size();
+  std::vector<std::size_t> bounds(static_cast<std::size_t>(nparts) + 1);
+  for (int k = 0; k <= nparts; ++k) bounds[static_cast<std::size_t>(k)] = part(nc, k, nparts);
+  place_on_parts(contacts_.pair, bounds);
+  place_on_parts(contacts_.state, bounds);
+  place_on_parts(contacts_.shift, bounds);
+  place_on_parts(contacts_.dissipated, bounds);
+  placed_contact_capacity_ = contacts_.pair.capacity();
+}
+
 }  // namespace dustagg

@@ -26,8 +26,8 @@ std::string utc_now() {
   return buf;
 }
 
-template <class T>
-bool all_finite(const std::vector<T>& v) {
+template <class T, class Alloc>
+bool all_finite(const std::vector<T, Alloc>& v) {
   const auto* d = reinterpret_cast<const double*>(v.data());
   const std::size_t m = v.size() * sizeof(T) / sizeof(double);
   for (std::size_t k = 0; k < m; ++k)

@@ -51,8 +51,8 @@ class Cursor {
   void skip(std::size_t n, const char* what) { (void)take(n, what); }
   // A u64 count and that many raw elements; the count is checked against the bytes left before
   // anything is allocated.
-  template <class T>
-  void array(std::vector<T>& v, const char* what) {
+  template <class T, class Alloc>
+  void array(std::vector<T, Alloc>& v, const char* what) {
     static_assert(std::is_trivially_copyable_v<T>);
     const auto n = get<uint64_t>(what);
     if (n > (b_.size() - at_) / sizeof(T))

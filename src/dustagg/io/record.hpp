@@ -58,8 +58,8 @@ class RecordReader {
 
   // Copies array `name` into v after checking that the table gives it this dtype and shape
   // (rows, cols) and that one T holds cols elements. Nothing is allocated before the checks.
-  template <class T>
-  void read(const std::string& name, std::string_view dtype, std::size_t rows, std::size_t cols, std::vector<T>& v) const {
+  template <class T, class Alloc>
+  void read(const std::string& name, std::string_view dtype, std::size_t rows, std::size_t cols, std::vector<T, Alloc>& v) const {
     const char* src = locate(name, dtype, rows, cols, sizeof(T));
     v.resize(rows);
     if (rows > 0) std::memcpy(static_cast<void*>(v.data()), src, rows * sizeof(T));

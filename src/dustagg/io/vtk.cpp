@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cstring>
 #include <ostream>
+#include <span>
 #include <stdexcept>
 
 #include "dustagg/io/atomic_file.hpp"
@@ -66,8 +67,8 @@ class VtpArrays {
       o_ << fmt::format("{:.{}e}", values[i], digits) << ((i + 1) % comps == 0 ? '\n' : ' ');
     o_ << "</DataArray>\n";
   }
-  template <class T>
-  void ints(const char* type, const char* name, const std::vector<T>& values) {
+  template <class T, class Alloc>
+  void ints(const char* type, const char* name, const std::vector<T, Alloc>& values) {
     open(type, name, 1);
     if (e_ != VtkEncoding::Ascii) return blob(values.data(), values.size() * sizeof(T));
     for (T v : values) o_ << static_cast<int64_t>(v) << '\n';
@@ -99,7 +100,7 @@ class VtpArrays {
 };
 
 template <class F>
-std::vector<double> flat(const std::vector<Vec3>& v, F&& unit) {
+std::vector<double> flat(std::span<const Vec3> v, F&& unit) {
   std::vector<double> out;
   out.reserve(3 * v.size());
   for (const Vec3& a : v) { out.push_back(unit(a.x)); out.push_back(unit(a.y)); out.push_back(unit(a.z)); }
