@@ -46,6 +46,35 @@ TEST(ThreadCounts, CollisionWithBreakingAndCreation) {
   }
 }
 
+// initialize() on a team moves the particle and contact arrays into memory the parts write first
+// (engine/first_touch.hpp): fresh memory, the same contents, the same run after it.
+TEST(ThreadCounts, PlacingTheArraysOnTheTeamChangesNoBit) {
+  auto run_with = [](int threads, bool* moved) {
+    ScopedThreads t(threads);
+    System sys = tsupport::bcca_collision(6, 40.0);
+    sys.set_parallel_min(0);
+    const Particles before = sys.particles();
+    const ContactTable contacts_before = sys.contacts();
+    const Vec3* x = sys.particles().x.data();
+    const auto* pair = sys.contacts().pair.data();
+    sys.initialize();
+    if (moved) *moved = sys.particles().x.data() != x && sys.contacts().pair.data() != pair;
+    EXPECT_TRUE(tsupport::same_bits(sys.particles().x, before.x));
+    EXPECT_TRUE(tsupport::same_bits(sys.particles().v, before.v));
+    EXPECT_TRUE(tsupport::same_bits(sys.particles().id, before.id));
+    EXPECT_TRUE(tsupport::same_bits(sys.contacts().pair, contacts_before.pair));
+    // (initialize's contact phase updates the states and loads: compared after the run, below.)
+    sys.run(300);
+    return sys;
+  };
+  bool moved_on_one = true, moved_on_three = false;
+  const System one = run_with(1, &moved_on_one);
+  EXPECT_FALSE(moved_on_one);  // one thread: already where that thread wrote it
+  const System three = run_with(3, &moved_on_three);
+  EXPECT_TRUE(moved_on_three);
+  tsupport::expect_same_state(one, three);
+}
+
 TEST(ThreadCounts, PeriodicDampedCompression) {
   auto run_with = [](int threads) {
     ScopedThreads t(threads);
