@@ -137,7 +137,10 @@ def fig_maps(results, out):
         phi = pa["phi"]
         pts = [m for m in means if m["phi"] == phi]
         sc = ax.scatter([m["v_m_per_s"] for m in pts], [m["mass_g"] for m in pts], c=[m["f_gro_mean"] for m in pts],
-                        cmap="RdBu", vmin=-0.2, vmax=1.2, s=120, marker="s")
+                        cmap="RdBu", vmin=-0.2, vmax=1.2, s=120, marker="s", edgecolors="0.35", linewidths=0.6)
+        # A mean near 0.5 is white on this map: the edges keep it visible, the margins keep every
+        # cell off the frame (the threshold's marker may sit on the rung it crosses at).
+        ax.margins(x=0.15, y=0.12)
         th = [(t["v_m_per_s"], t["m_crit_g"]) for t in pa["thresholds"] if t["m_crit_g"]]
         if th:
             ax.plot(*zip(*th), "k^-", label="m_crit (f=0.5)")
@@ -197,9 +200,13 @@ def fig_mv1(results, out):
     err = [[max(0, mm - (boot.get(p, {}).get("lo") or mm)) for p, mm in zip(phi, m)],
            [max(0, (boot.get(p, {}).get("hi") or mm) - mm) for p, mm in zip(phi, m)]]
     nused = {pa["phi"]: pa["fit"].get("n_used") for pa in results.get("per_phi", [])}
-    fit_label = "m_v1 fit, " + ", ".join(f"phi {p}: {nused.get(p)} velocities" for p in phi) + " (bars: bootstrap over samples)"
+    # The per-phi velocity counts go in the titles: in the legend they squeezed the axes.
+    fit_label = "m_v1 fit (bars: bootstrap over samples)"
+    used = "velocities in each fit: " + ", ".join(f"phi {p}: {nused.get(p)}" for p in phi)
     axes[0].errorbar(phi, m, yerr=err, fmt="o", capsize=3, label=fit_label)
     axes[1].errorbar(P, m, yerr=err, fmt="o", capsize=3, label=fit_label)
+    for ax in axes:
+        ax.set_title(used, fontsize=8)
     # A fit below its own grid's lower bound: some velocity column sticks above the mass at which
     # another bounces (outcomes near the threshold are not monotonic in mass with few samples).
     clash = [(pa["phi"], pa["P_comp_Pa"], pa["fit"]["m_v1_lower_g"]) for pa in results.get("per_phi", [])
@@ -214,13 +221,13 @@ def fig_mv1(results, out):
     law = results.get("m_v1_vs_phi", {})
     if law.get("k") is not None:
         g = np.linspace(min(phi) * 0.95, max(phi) * 1.05, 30)
-        axes[0].plot(g, 10 ** law["c_log10_g"] * g ** law["k"], "k--", label=f"k={law['k']:.2f}")
-        axes[0].legend()
+        axes[0].plot(g, 10 ** law["c_log10_g"] * g ** law["k"], "k--", label=f"m_v1 ~ phi^k, k = {law['k']:.2f} ({law.get('n')} filling factors)")
+        axes[0].legend(fontsize=7)
     lp = results.get("m_v1_vs_P_comp", {})
     if lp.get("k_prime") is not None:
         g = np.logspace(np.log10(min(P) * 0.9), np.log10(max(P) * 1.1), 30)
-        axes[1].plot(g, lp["A_g"] * (g / 1e5) ** lp["k_prime"], "k--", label=f"k'={lp['k_prime']:.2f}")
-        axes[1].legend()
+        axes[1].plot(g, lp["A_g"] * (g / 1e5) ** lp["k_prime"], "k--", label=f"m_v1 ~ P_comp^k', k' = {lp['k_prime']:.2f}")
+        axes[1].legend(fontsize=7)
     for ax, lab in zip(axes, ["filling factor phi", "P_comp(phi) (Pa)"]):
         ax.set_yscale("log")
         ax.set_xlabel(lab)
