@@ -31,8 +31,11 @@ def _draw(scene):
     poly.GetPointData().SetScalars(colours)
     ball = vtk.vtkSphereSource()
     ball.SetRadius(float(scene["radius"]))
-    ball.SetThetaResolution(14)
-    ball.SetPhiResolution(10)
+    # Software rendering (xvfb's Mesa) costs per triangle: a picture of 10^4 or more monomers draws
+    # each a few pixels wide, where 8 x 6 facets look as round as 14 x 10 and take a third of them.
+    many = len(pts) > 10000
+    ball.SetThetaResolution(8 if many else 14)
+    ball.SetPhiResolution(6 if many else 10)
     mapper = vtk.vtkGlyph3DMapper()
     mapper.SetInputData(poly)
     mapper.SetSourceConnection(ball.GetOutputPort())
