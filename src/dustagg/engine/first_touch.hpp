@@ -61,6 +61,23 @@ struct FirstTouchAllocator : std::allocator<T> {
 template <class T>
 using FirstTouchVector = std::vector<T, FirstTouchAllocator<T>>;
 
+namespace first_touch_detail {
+// Resizes `a` to n elements without writing any (memory it allocates stays untouched).
+template <class T>
+void resize_unwritten(FirstTouchVector<T>& a, std::size_t n) {
+  const LeaveUnwritten unwritten;
+  a.resize(n);
+}
+
+// body(lo, hi) for part k's elements [width bounds[k], width bounds[k+1]), on part k's thread.
+template <class F>
+void on_part_ranges(const std::vector<std::size_t>& bounds, std::size_t width, F&& body) {
+  engine_parts::on_parts(static_cast<int>(bounds.size()) - 1, [&](int k) {
+    body(bounds[static_cast<std::size_t>(k)] * width, bounds[static_cast<std::size_t>(k) + 1] * width);
+  });
+}
+}  // namespace first_touch_detail
+
 // Makes `a` n elements equal to `value`, part k of the team writing elements
 // [width bounds[k], width bounds[k+1]) (bounds: a partition of n / width items, ascending, from 0).
 // Memory it allocates (more than `a` holds) is first written by those parts; memory it reuses
@@ -73,16 +90,9 @@ void fill_on_parts(FirstTouchVector<T>& a, std::size_t n, const std::vector<std:
     fresh.reserve(n);
     a.swap(fresh);
   }
-  {
-    const first_touch_detail::LeaveUnwritten unwritten;
-    a.resize(n);  // writes nothing
-  }
+  first_touch_detail::resize_unwritten(a, n);
   T* data = a.data();
-  const int nparts = static_cast<int>(bounds.size()) - 1;
-  engine_parts::on_parts(nparts, [&](int k) {
-    const std::size_t lo = bounds[static_cast<std::size_t>(k)] * width, hi = bounds[static_cast<std::size_t>(k) + 1] * width;
-    std::fill(data + lo, data + hi, value);
-  });
+  first_touch_detail::on_part_ranges(bounds, width, [&](std::size_t lo, std::size_t hi) { std::fill(data + lo, data + hi, value); });
 }
 
 // Moves the contents of `a` into memory first written by the parts: part k copies elements
@@ -90,20 +100,12 @@ void fill_on_parts(FirstTouchVector<T>& a, std::size_t n, const std::vector<std:
 // For arrays filled in one thread (a reader, a builder), before the step's parts stream over them.
 template <class T>
 void place_on_parts(FirstTouchVector<T>& a, const std::vector<std::size_t>& bounds, std::size_t width = 1) {
-  const std::size_t n = a.size();
   FirstTouchVector<T> placed;
   placed.reserve(a.capacity());
-  {
-    const first_touch_detail::LeaveUnwritten unwritten;
-    placed.resize(n);  // writes nothing
-  }
+  first_touch_detail::resize_unwritten(placed, a.size());
   const T* from = a.data();
   T* to = placed.data();
-  const int nparts = static_cast<int>(bounds.size()) - 1;
-  engine_parts::on_parts(nparts, [&](int k) {
-    const std::size_t lo = bounds[static_cast<std::size_t>(k)] * width, hi = bounds[static_cast<std::size_t>(k) + 1] * width;
-    std::copy(from + lo, from + hi, to + lo);
-  });
+  first_touch_detail::on_part_ranges(bounds, width, [&](std::size_t lo, std::size_t hi) { std::copy(from + lo, from + hi, to + lo); });
   a.swap(placed);
 }
 

@@ -146,15 +146,15 @@ void System::place_on_team(int nparts) {
 
 // Equal shares of the table, near enough to the step's balanced parts for the pages' placement.
 void System::place_contacts_on_team(int nparts) {
-  placed_contact_capacity_ = contacts_.pair.capacity();
-  if (nparts <= 1) return;
-  const std::size_t nc = contacts_.size();
-  std::vector<std::size_t> bounds(static_cast<std::size_t>(nparts) + 1);
-  for (int k = 0; k <= nparts; ++k) bounds[static_cast<std::size_t>(k)] = part(nc, k, nparts);
-  place_on_parts(contacts_.pair, bounds);
-  place_on_parts(contacts_.state, bounds);
-  place_on_parts(contacts_.shift, bounds);
-  place_on_parts(contacts_.dissipated, bounds);
+  if (nparts > 1) {
+    const std::size_t nc = contacts_.size();
+    std::vector<std::size_t> bounds(static_cast<std::size_t>(nparts) + 1);
+    for (int k = 0; k <= nparts; ++k) bounds[static_cast<std::size_t>(k)] = part(nc, k, nparts);
+    place_on_parts(contacts_.pair, bounds);
+    place_on_parts(contacts_.state, bounds);
+    place_on_parts(contacts_.shift, bounds);
+    place_on_parts(contacts_.dissipated, bounds);
+  }
   placed_contact_capacity_ = contacts_.pair.capacity();
 }
 
