@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "bitwise.hpp"
+#include "dustagg/engine/thread_budget.hpp"
 #include "helpers.hpp"
 
 namespace {
@@ -105,6 +106,28 @@ TEST(ThreadCounts, TeamChangedBetweenSteps) {
   const System one = run_with(1, false);
   ASSERT_GT(one.counters().contacts_broken, 30);
   tsupport::expect_same_state(one, run_with(3, true));
+}
+
+// `study run` lends a running task the threads of idle cores and takes them back (a grant,
+// engine/thread_budget.hpp): the team changes between steps and the state does not.
+TEST(ThreadCounts, ThreadsGrantedAndTakenBackMidRunChangeNoBit) {
+  auto run_with = [](bool granted) {
+    ScopedThreads t(1);
+    System sys = tsupport::bcca_collision(6, 40.0);
+    sys.set_parallel_min(0);
+    sys.run(300);
+    if (granted) set_granted_threads(3);
+    sys.run(400);
+    if (granted) set_granted_threads(1);
+    sys.run(300);
+    set_granted_threads(0);
+    return sys;
+  };
+  const System one = run_with(false);
+  const System lent = run_with(true);
+  EXPECT_EQ(one.step_timers().team.largest_team, 1);
+  EXPECT_EQ(lent.step_timers().team.largest_team, 3);
+  tsupport::expect_same_state(one, lent);
 }
 
 }  // namespace

@@ -24,6 +24,7 @@
 #include "dustagg/study/runner.hpp"
 #include "dustagg/study/sensitivity.hpp"
 #include "dustagg/study/slurm.hpp"
+#include "dustagg/study/thread_grant.hpp"
 #include "dustagg/tasks/run_stage.hpp"
 
 namespace fs = std::filesystem;
@@ -142,6 +143,8 @@ void run_task_here(const std::string& file, const std::string& dir, const std::s
     fmt::print("{}: already done ({})\n", t->id, t->done_file);
     return;
   }
+  // The runner may lend this task the threads of cores its other tasks have left idle.
+  accept_thread_grants();
   if (run_stage(t->request, stop_on_signals(), stepper_factory(device.device())) == RunStatus::Interrupted) std::exit(kInterruptedExit);
   if (!task_done(*t)) throw std::runtime_error(fmt::format("task {} finished without writing {}", t->id, t->done_file));
 }
@@ -205,10 +208,12 @@ void add_study_command(CLI::App& app) {
     sigaction(SIGTERM, &sa, nullptr);
     // Rounds: a full grid is planned whole and takes one; a threshold search plans what its results
     // so far ask for, so each round's results may ask for more (study/search.hpp).
+    // The local runner replans a search as its tasks finish, so it needs one round.
     std::vector<StudyTask> tasks = plan_study(spec, ra->dir);
+    const Replanner replan = spec.grid_mode == "search" ? Replanner([&] { return plan_study(spec, ra->dir); }) : Replanner{};
     RunnerReport r;
     for (bool first = true;; first = false) {
-      const RunnerReport round = ra->mpi ? run_tasks_mpi(tasks, opt, g_study_stop) : run_tasks_locally(tasks, opt, g_study_stop);
+      const RunnerReport round = ra->mpi ? run_tasks_mpi(tasks, opt, g_study_stop) : run_tasks_locally(tasks, opt, g_study_stop, replan);
       if (first) r.already_done = round.already_done;
       r.ran += round.ran;
       r.failed += round.failed;

@@ -1,6 +1,7 @@
 #include "dustagg/engine/neighbor_list.hpp"
 
 #include "dustagg/engine/deterministic_sum.hpp"
+#include "dustagg/engine/thread_budget.hpp"
 
 #include <omp.h>
 
@@ -129,7 +130,7 @@ void NeighborList::build(std::span<const Vec3> x, const Box& box) {
   valid_ = true;
   ++builds_;
 
-  int nparts = n > parallel_min_ ? std::max(1, omp_get_max_threads()) : 1;
+  int nparts = n > parallel_min_ ? engine_threads() : 1;
   if (team_limit_ > 0) nparts = std::min(nparts, team_limit_);
   const bool bin_on_team = nparts >= kBinOnTeamMinThreads;
 

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "dustagg/engine/parts.hpp"
+#include "dustagg/engine/thread_budget.hpp"
 
 namespace dustagg {
 
@@ -33,7 +34,7 @@ void System::set_box(double L, double Ldot) {
 // Small systems run on one thread: forking a team for a few hundred particles costs more than it
 // saves (kParallelMin). The results do not depend on this choice.
 int System::full_team() const {
-  return particles_.size() > parallel_min_ ? std::max(1, omp_get_max_threads()) : 1;
+  return particles_.size() > parallel_min_ ? engine_threads() : 1;
 }
 
 int System::team_size() const {
@@ -45,7 +46,9 @@ int System::team_size() const {
 int System::govern_team() {
   governed_team_ = governor_.team_for(step_, full_team(), static_cast<double>(particles_.size() + contacts_.size()), timers_.team);
   neighbors_.set_team_limit(governed_team_);
-  return team_size();
+  const int team = team_size();
+  timers_.team.largest_team = std::max(timers_.team.largest_team, team);
+  return team;
 }
 
 // Without a periodic box no contact has an image shift; a table carried over from a periodic cell

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cstdlib>
 #include <string>
@@ -14,6 +15,8 @@ namespace dustagg {
 
 namespace {
 ThreadBudget g_current{0, ""};
+std::atomic<int> g_granted{0};
+static_assert(std::atomic<int>::is_always_lock_free, "set_granted_threads is called from a signal handler");
 
 // A positive integer from the environment variable, or 0.
 int env_count(const char* name) {
@@ -68,6 +71,13 @@ ThreadBudget apply_thread_budget(int requested) {
 const ThreadBudget& current_thread_budget() {
   if (g_current.threads == 0) g_current = {omp_get_max_threads(), default_thread_budget().reason};
   return g_current;
+}
+
+void set_granted_threads(int threads) { g_granted.store(threads > 0 ? threads : 0, std::memory_order_relaxed); }
+int granted_threads() { return g_granted.load(std::memory_order_relaxed); }
+int engine_threads() {
+  const int granted = granted_threads();
+  return granted > 0 ? granted : std::max(1, omp_get_max_threads());
 }
 
 ThreadBudget task_share(int tasks, const std::string& who) {

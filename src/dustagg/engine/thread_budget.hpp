@@ -25,6 +25,16 @@ ThreadBudget default_thread_budget();
 ThreadBudget apply_thread_budget(int requested);
 const ThreadBudget& current_thread_budget();
 
+// Threads granted to this process while it runs, replacing its budget's count (0: no grant, the
+// budget holds). Only `study run` grants them, to its tasks (study/thread_grant.hpp): the threads of
+// cores its other tasks have left idle, and taken back before it starts another task. Lock-free,
+// so a signal handler may set it; the engine reads it between steps (engine_threads).
+void set_granted_threads(int threads);
+int granted_threads();
+// The threads the engine's teams may use now: the grant when there is one, else the budget
+// (omp_get_max_threads). The results do not depend on it (any partition gives the same bits).
+int engine_threads();
+
 // The threads of each of `tasks` tasks run side by side from this process (study --jobs, MPI ranks
 // of one node): an equal share of the usable CPUs, at least 1. Where a launcher has already bound
 // this process to fewer CPUs than the machine has, that binding is the share. The tasks receive it

@@ -11,6 +11,7 @@ struct TeamStats {
   long reductions = 0;     // trials that stepped faster than the full team, which were kept
   long probes = 0;         // windows on the full team again, from a reduced one
   double last_wait = 0;    // run-queue wait (fraction of wall time) of the last window's worst thread
+  int largest_team = 0;    // the most threads a step used (above the budget when `study run` lent idle cores)
 };
 
 struct StepTimers {

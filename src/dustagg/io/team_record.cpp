@@ -10,7 +10,8 @@ nlohmann::json team_json(const TeamStats& t) {
           {"trials", t.trials},
           {"reductions", t.reductions},
           {"probes", t.probes},
-          {"last_run_queue_wait", t.last_wait}};
+          {"last_run_queue_wait", t.last_wait},
+          {"largest_team", t.largest_team}};
 }
 
 TeamStats team_from_json(const nlohmann::json& j) {
@@ -21,6 +22,7 @@ TeamStats team_from_json(const nlohmann::json& j) {
   t.reductions = j.value("reductions", 0L);
   t.probes = j.value("probes", 0L);
   t.last_wait = j.value("last_run_queue_wait", 0.0);
+  t.largest_team = j.value("largest_team", 0);
   return t;
 }
 

@@ -16,6 +16,8 @@
 #include <thread>
 
 #include "dustagg/engine/thread_budget.hpp"
+#include "dustagg/study/schedule.hpp"
+#include "dustagg/study/thread_grant.hpp"
 
 extern char** environ;
 
@@ -58,8 +60,17 @@ pid_t spawn_task(const StudyTask& t, const RunnerOptions& opt, const ThreadBudge
   std::vector<char*> envp;
   for (auto& e : env_s) envp.push_back(e.data());
   envp.push_back(nullptr);
+  // The grant signal blocked until the task has its handler (study/thread_grant.hpp).
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t mask;
+  pthread_sigmask(SIG_BLOCK, nullptr, &mask);
+  sigaddset(&mask, thread_grant_signal());
+  posix_spawnattr_setsigmask(&attr, &mask);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
   pid_t pid = -1;
-  if (posix_spawn(&pid, opt.program.c_str(), &fa, nullptr, argv.data(), envp.data()) != 0) pid = -1;
+  if (posix_spawn(&pid, opt.program.c_str(), &fa, &attr, argv.data(), envp.data()) != 0) pid = -1;
+  posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&fa);
   return pid;
 }
@@ -74,13 +85,31 @@ int wait_for(pid_t pid) {
 }
 
 struct Scheduler {
-  const std::vector<StudyTask>& tasks;
+  std::vector<StudyTask> tasks;
   std::vector<int> state;  // 0 waiting, 1 running, 2 done, 3 failed, 4 blocked by a failure
-  explicit Scheduler(const std::vector<StudyTask>& t) : tasks(t), state(t.size(), 0) {
-    for (std::size_t i = 0; i < t.size(); ++i) if (task_done(t[i])) state[i] = 2;
+  std::vector<double> priority;  // critical_path_work (study/schedule.hpp)
+  explicit Scheduler(const std::vector<StudyTask>& t) { replace(t, {}); }
+  // A new plan of the same study (ids are stable; it holds every task of the old one): the tasks
+  // keep their states, the new ones start waiting unless their outputs exist.
+  void replace(std::vector<StudyTask> t, const std::map<std::string, int>& kept) {
+    tasks = std::move(t);
+    state.assign(tasks.size(), 0);
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      const auto it = kept.find(tasks[i].id);
+      if (it != kept.end() && it->second != 2) state[i] = it->second;
+      else if (task_done(tasks[i])) state[i] = 2;
+    }
+    priority = critical_path_work(tasks);
   }
-  // The next runnable task, or -1; marks tasks whose dependencies failed.
-  long next() {
+  void replan(std::vector<StudyTask> t) {
+    std::map<std::string, int> kept;
+    for (std::size_t i = 0; i < tasks.size(); ++i) kept[tasks[i].id] = state[i];
+    replace(std::move(t), kept);
+  }
+  // The runnable task with the longest chain of work ahead (the first listed among equals), or -1;
+  // marks tasks whose dependencies failed. Does not start it.
+  long best_ready() {
+    long best = -1;
     for (std::size_t i = 0; i < tasks.size(); ++i) {
       if (state[i] != 0) continue;
       bool ready = true;
@@ -88,36 +117,36 @@ struct Scheduler {
         if (state[d] == 3 || state[d] == 4) { state[i] = 4; ready = false; break; }
         if (state[d] != 2) ready = false;
       }
-      if (ready) { state[i] = 1; return static_cast<long>(i); }
+      if (ready && (best < 0 || priority[i] > priority[static_cast<std::size_t>(best)])) best = static_cast<long>(i);
     }
-    return -1;
+    return best;
   }
-  bool all_settled() const {
-    for (int s : state) if (s == 0 || s == 1) return false;
-    return true;
+  long index_of(const std::string& id) const {
+    for (std::size_t i = 0; i < tasks.size(); ++i) if (tasks[i].id == id) return static_cast<long>(i);
+    return -1;
   }
   std::size_t count(int s) const { std::size_t n = 0; for (int x : state) n += (x == s); return n; }
 };
 
 class Progress {
  public:
-  Progress(std::size_t total, std::size_t done_before, bool on) : total_(total), before_(done_before), on_(on) {}
-  void update(std::size_t done, std::size_t running, std::size_t failed, bool force = false) {
+  Progress(std::size_t done_before, bool on) : before_(done_before), on_(on) {}
+  void update(std::size_t total, std::size_t done, std::size_t running, std::size_t failed, bool force = false) {
     if (!on_) return;
     const auto now = std::chrono::steady_clock::now();
     if (!force && std::chrono::duration<double>(now - last_).count() < (isatty(2) ? 1.0 : 20.0)) return;
     last_ = now;
     const double el = std::chrono::duration<double>(now - t0_).count();
     const std::size_t newly = done - before_;
-    const double eta = newly ? el / newly * (total_ - done) : -1;
+    const double eta = newly ? el / newly * (total - done) : -1;
     fmt::print(stderr, "{}[study] {}/{} tasks done, {} running, {} failed, elapsed {:.0f} s, ETA {}{}", isatty(2) ? "\r" : "",
-               done, total_, running, failed, el, eta < 0 ? std::string("?") : fmt::format("{:.0f} s", eta),
+               done, total, running, failed, el, eta < 0 ? std::string("?") : fmt::format("{:.0f} s", eta),
                isatty(2) ? "   " : "\n");
   }
   void finish() { if (on_ && isatty(2)) fmt::print(stderr, "\n"); }
 
  private:
-  std::size_t total_, before_;
+  std::size_t before_;
   bool on_;
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now(), last_{};
 };
@@ -141,25 +170,51 @@ int run_task_now(const StudyTask& task, const RunnerOptions& opt) {
   return wait_for(pid);
 }
 
-RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop) {
+RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop,
+                               const Replanner& replan) {
   Scheduler s(tasks);
   const std::size_t before = s.count(2);
-  Progress prog(tasks.size(), before, opt.progress);
-  std::map<pid_t, std::size_t> running;
+  Progress prog(before, opt.progress);
+  struct Running {
+    std::string id;
+    int team = 0;       // threads granted now (0: its share, never changed)
+    double work = 0;    // its critical path (the remainder of lent threads goes to the most)
+  };
+  std::map<pid_t, Running> running;
   const ThreadBudget share = opt.jobs > 1 ? task_share(opt.jobs, "study run --jobs " + std::to_string(opt.jobs)) : ThreadBudget{0, ""};
+  // Threads the runner hands out: its tasks' shares. With --jobs 1 the one task takes them all.
+  const int base = share.threads;
+  const int pool = base * opt.jobs;
+  // Grants each running task the threads granted_teams says, signalling only those that change.
+  auto grant = [&](bool task_waiting) {
+    if (base <= 0 || running.empty()) return;
+    std::vector<double> work;
+    for (const auto& [pid, r] : running) work.push_back(r.work);
+    const std::vector<int> team = granted_teams(pool, base, work, task_waiting);
+    std::size_t k = 0;
+    for (auto& [pid, r] : running) {
+      if (team[k] != r.team && send_thread_grant(pid, team[k])) r.team = team[k];
+      ++k;
+    }
+  };
   bool interrupted = false;
   while (true) {
     while (!stop.load() && static_cast<int>(running.size()) < opt.jobs) {
-      const long i = s.next();
+      const long i = s.best_ready();
       if (i < 0) break;
-      const pid_t pid = spawn_task(tasks[static_cast<std::size_t>(i)], opt, share);
-      if (pid < 0) { s.state[static_cast<std::size_t>(i)] = 3; continue; }
-      running[pid] = static_cast<std::size_t>(i);
+      grant(true);  // lent threads back before another task starts
+      const auto k = static_cast<std::size_t>(i);
+      const pid_t pid = spawn_task(s.tasks[k], opt, share);
+      if (pid < 0) { s.state[k] = 3; continue; }
+      s.state[k] = 1;
+      running[pid] = Running{s.tasks[k].id, base, s.priority[k]};
     }
+    if (!stop.load()) grant(static_cast<int>(running.size()) >= opt.jobs && s.best_ready() >= 0);
+    prog.update(s.tasks.size(), s.count(2), running.size(), s.count(3));
     if (stop.load() && !interrupted) {
       interrupted = true;
       // Each task checkpoints on SIGTERM and resumes on the next `study run`.
-      for (const auto& [pid, i] : running) { (void)i; kill(pid, SIGTERM); }
+      for (const auto& [pid, r] : running) { (void)r; kill(pid, SIGTERM); }
     }
     if (running.empty()) break;
     int status = 0;
@@ -170,12 +225,16 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
     }
     auto it = running.find(pid);
     if (it == running.end()) continue;
-    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && task_done(tasks[it->second]);
-    s.state[it->second] = ok ? 2 : (interrupted ? 0 : 3);
+    const long i = s.index_of(it->second.id);
     running.erase(it);
-    prog.update(s.count(2), running.size(), s.count(3));
+    if (i < 0) continue;
+    const auto k = static_cast<std::size_t>(i);
+    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && task_done(s.tasks[k]);
+    s.state[k] = ok ? 2 : (interrupted ? 0 : 3);
+    // A threshold search's next cells are known as soon as a column's last sample is in.
+    if (ok && replan && !stop.load()) s.replan(replan());
   }
-  prog.update(s.count(2), 0, s.count(3), true);
+  prog.update(s.tasks.size(), s.count(2), 0, s.count(3), true);
   prog.finish();
   RunnerReport r = report_of(s, before);
   r.interrupted = interrupted;
@@ -216,7 +275,7 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
   }
   Scheduler s(tasks);
   const std::size_t before = s.count(2);
-  Progress prog(tasks.size(), before, opt.progress);
+  Progress prog(before, opt.progress);
   std::vector<int> idle;
   int busy = 0, quit_sent = 0;
   while (quit_sent < size - 1) {
@@ -231,8 +290,9 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
     idle.push_back(st.MPI_SOURCE);
     // Hand out whatever is ready; idle workers wait while dependencies are still running.
     while (!idle.empty()) {
-      const long i = stop.load() ? -1 : s.next();
+      const long i = stop.load() ? -1 : s.best_ready();
       if (i >= 0) {
+        s.state[static_cast<std::size_t>(i)] = 1;
         MPI_Send(&i, 1, MPI_LONG, idle.back(), kWork, MPI_COMM_WORLD);
         idle.pop_back();
         ++busy;
@@ -244,9 +304,9 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
       }
       break;
     }
-    prog.update(s.count(2), static_cast<std::size_t>(busy), s.count(3));
+    prog.update(s.tasks.size(), s.count(2), static_cast<std::size_t>(busy), s.count(3));
   }
-  prog.update(s.count(2), 0, s.count(3), true);
+  prog.update(s.tasks.size(), s.count(2), 0, s.count(3), true);
   prog.finish();
   RunnerReport r = report_of(s, before);
   r.interrupted = stop.load();

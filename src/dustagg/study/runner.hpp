@@ -5,6 +5,7 @@
 // process plans the same study and runs the task's request in-process (cmd_study.cpp). A finished
 // task is never run again, an interrupted one resumes (its stage checkpoints).
 #include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -28,9 +29,19 @@ struct RunnerReport {
   bool interrupted = false;
 };
 
+// The study's plan from the results so far (plan_study), for a plan that grows as tasks finish.
+using Replanner = std::function<std::vector<StudyTask>()>;
+
+// Ready tasks start longest chain of work first (study/schedule.hpp). While fewer tasks are ready
+// than --jobs allows, the idle cores' threads are lent to the running tasks and taken back before
+// another starts (study/thread_grant.hpp). `replan` (may be empty) is asked for the plan after
+// each task that finishes, so that a threshold search starts a column's next cell as soon as the
+// column's last sample is in instead of at the end of a round; the new plan holds every task of
+// the old one (ids are stable).
 RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const RunnerOptions& opt,
-                               const std::atomic<bool>& stop);
-// Call from every rank after MPI_Init; rank 0 schedules, the others execute.
+                               const std::atomic<bool>& stop, const Replanner& replan = {});
+// Call from every rank after MPI_Init; rank 0 schedules, the others execute. Its plan is the
+// caller's for the whole call (every rank indexes the same list): a search grows it between calls.
 RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop);
 
 // Runs one task as the runner does, waiting for it (the Slurm array entry point); returns the exit status.

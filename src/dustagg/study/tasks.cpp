@@ -93,6 +93,7 @@ class TaskList {
     return t_.size() - 1;
   }
   const StudyTask& operator[](std::size_t i) const { return t_[i]; }
+  StudyTask& operator[](std::size_t i) { return t_[i]; }
   std::vector<StudyTask> take() { return std::move(t_); }
 
  private:
@@ -198,11 +199,13 @@ class Planner {
   }
 
   // All samples of (phi, R, v), once; returns their mean f_gro when every one has finished.
-  std::optional<double> cell(double phi, double R, double v) {
+  // `rungs_after`: what a search may ask for once this cell is complete (StudyTask).
+  std::optional<double> cell(double phi, double R, double v, const std::vector<double>& rungs_after = {}) {
     double sum = 0;
     bool complete = true;
     for (int k = 1; k <= s_.samples; ++k) {
       collision(sphere(phi, R, k), v);
+      t_[last_collision_].search_rungs_after = rungs_after;
       const StudyTask& c = t_[last_collision_];
       if (!task_done(c)) { complete = false; continue; }
       std::ifstream in(c.done_file);
@@ -234,9 +237,12 @@ class Planner {
     so.tolerance = s_.search_tolerance;
     for (double phi : s_.filling_factors)
       for (double v : s_.velocities_m_s) {
+        const std::vector<double>& ladder = s_.radii_r1.at(phi);
         std::map<double, double> known;
-        while (const auto R = study::next_search_radius(s_.radii_r1.at(phi), known, so)) {
-          const auto f = cell(phi, *R, v);
+        while (const auto R = study::next_search_radius(ladder, known, so)) {
+          std::vector<double> above;
+          for (double r : ladder) if (r > *R && !known.count(r)) above.push_back(r);
+          const auto f = cell(phi, *R, v, above);
           if (!f) break;
           known[*R] = *f;
         }

@@ -28,6 +28,10 @@ struct StudyTask {
   double phi = 0, radius_r1 = 0, v_m_s = 0;
   int sample = 0;
   std::string variant;  // the study ([variants] name) whose task this is; "" for the baseline's
+  // A threshold search's collision whose cell its column is waiting for: the radii of the
+  // column's ladder above it, which the search may ask for next (the runner counts them as work
+  // ahead of this task, study/schedule.hpp).
+  std::vector<double> search_rungs_after;
 };
 
 // Every task of the baseline and of its variants (a variant's shared preparation once, as the

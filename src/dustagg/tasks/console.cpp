@@ -52,6 +52,8 @@ std::string timing_breakdown(const StepTimers& t) {
   std::string team = team_policy_description();
   if (t.team.reductions > 0)
     team += fmt::format(": fewer threads for {:.3g} s on shared cores ({} time(s))", t.team.reduced_s, t.team.reductions);
+  if (t.team.largest_team > b.threads)
+    team += fmt::format("; up to {} threads, lent by the study runner from idle cores", t.team.largest_team);
   // The serial part is inside the three step phases: its share of them is the Amdahl fraction a
   // larger team of this run would be bound by (docs/performance.md, "Many cores").
   const double step = t.neighbor + t.contacts + t.integration;
