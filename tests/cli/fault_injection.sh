@@ -21,11 +21,15 @@ PY
 sed -e 's/^samples = 2/samples = 1/' -e 's/^velocities_m_per_s = .*/velocities_m_per_s = [2.0, 12.0]/' \
     -e 's/^"0.5" = .*/"0.5" = [5]/' -e 's/^name = "tiny"/name = "kill"/' "$src/studies/tiny.toml" >"$w/kill.toml"
 physics() { cut -d, -f1-14 "$1/results.csv"; }
+t0=$(date +%s.%N)
 "$bin" study run "$w/kill.toml" -o "$w/straight" --jobs 1 -q >"$w/straight.log" 2>&1 || { echo "FAIL: study run: $(tail -3 "$w/straight.log")"; exit 1; }
+t1=$(date +%s.%N)
+# The moments are fractions (5-30%) of the uninterrupted run's wall time, so that the kills land
+# inside the study on a fast machine as on a slow one (a resumed study has less left to do).
 kills=0
 for k in 1 2 3 4; do
   setsid "$bin" study run "$w/kill.toml" -o "$w/killed" --jobs 1 -q >>"$w/killed.log" 2>&1 & pid=$!
-  sleep "$((RANDOM % 3)).$((RANDOM % 10))"
+  sleep "$(awk -v a="$t0" -v b="$t1" -v r=$((RANDOM % 1000)) 'BEGIN { printf "%.3f", (b - a) * (0.05 + 0.25 * r / 1000) }')"
   if kill -0 $pid 2>/dev/null; then kill -KILL -- -$pid 2>/dev/null; kills=$((kills + 1)); fi
   wait $pid 2>/dev/null
 done
@@ -80,7 +84,8 @@ for case in flip truncate prev; do
   esac
   "$bin" "${compress[@]}" -o "$w/$case" >"$w/$case.log" 2>&1 || { note "after a damaged checkpoint ($case) compress failed: $(tail -2 "$w/$case.log")"; continue; }
   grep -q "checkpoint not used.*$want" "$w/$case.log" || note "damaged checkpoint ($case): no warning '$want': $(grep -i warn "$w/$case.log")"
-  [[ $(data_block "$w/full_phi0.2.agg") == $(data_block "$w/${case}_phi0.2.agg") ]] || note "damaged checkpoint ($case): result differs"
+  [[ -f $w/${case}_phi0.3.agg && $(data_block "$w/full_phi0.3.agg") == $(data_block "$w/${case}_phi0.3.agg") ]] \
+    || note "damaged checkpoint ($case): result differs (or is missing)"
   echo "ok: damaged checkpoint ($case) -> $(grep -o 'checkpoint not used.*' "$w/$case.log" | head -1)"
 done
 [[ $fail -eq 0 ]] && echo "faults: study killed $kills times resumes to the same rows; full disk refused cleanly x3; damaged checkpoints x3 refused, same result"

@@ -111,21 +111,24 @@ TEST(ThreadCounts, TeamChangedBetweenSteps) {
 // `study run` lends a running task the threads of idle cores and takes them back (a grant,
 // engine/thread_budget.hpp): the team changes between steps and the state does not.
 TEST(ThreadCounts, ThreadsGrantedAndTakenBackMidRunChangeNoBit) {
-  auto run_with = [](bool granted) {
-    ScopedThreads t(1);
-    System sys = tsupport::bcca_collision(6, 40.0);
-    sys.set_parallel_min(0);
-    sys.run(300);
-    if (granted) set_granted_threads(3);
-    sys.run(400);
-    if (granted) set_granted_threads(1);
-    sys.run(300);
-    set_granted_threads(0);
-    return sys;
-  };
-  const System one = run_with(false);
-  const System lent = run_with(true);
+  ScopedThreads t(1);
+  System one = tsupport::bcca_collision(6, 40.0);
+  one.set_parallel_min(0);
+  one.run(1000);
   EXPECT_EQ(one.step_timers().team.largest_team, 1);
+  System lent = tsupport::bcca_collision(6, 40.0);
+  lent.set_parallel_min(0);
+  // The whole grant every step: the governor would shrink an oversubscribed team on a loaded node.
+  lent.team_governor().force([](int64_t, int full) { return full; });
+  lent.run(300);
+  EXPECT_EQ(lent.step_timers().team.last_team, 1);
+  set_granted_threads(3);
+  lent.run(400);
+  EXPECT_EQ(lent.step_timers().team.last_team, 3) << "the grant was not taken";
+  set_granted_threads(1);
+  lent.run(300);
+  EXPECT_EQ(lent.step_timers().team.last_team, 1) << "the threads were not given back";
+  set_granted_threads(0);
   EXPECT_EQ(lent.step_timers().team.largest_team, 3);
   tsupport::expect_same_state(one, lent);
 }

@@ -6,6 +6,7 @@
 #include <omp.h>
 #include <pthread.h>
 #include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -59,25 +60,36 @@ TEST(ThreadGrant, AGrantSetsTheEnginesThreadsAndZeroGivesTheBudgetBack) {
   EXPECT_EQ(engine_threads(), budget);
 }
 
+// In a forked child, which has one thread as a task process has before its engine starts: a
+// signal to the process while the test binary's other threads (OpenMP's) leave it unblocked
+// would go to one of them, with the default action.
 TEST(ThreadGrant, AGrantSentBeforeTheHandlerWaitsForIt) {
-  GrantScope scope;
-  const sigset_t grant = thread_grant_mask();
-  pthread_sigmask(SIG_BLOCK, &grant, nullptr);  // as the runner spawns a task
-  ASSERT_TRUE(send_thread_grant(getpid(), 5));
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_EQ(granted_threads(), 0) << "delivered while blocked";
-  sigset_t pending;
-  sigpending(&pending);
-  EXPECT_TRUE(sigismember(&pending, thread_grant_signal())) << "the grant was lost instead of kept pending";
-  accept_thread_grants();
-  EXPECT_EQ(granted_after_waiting(5), 5);
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const sigset_t grant = thread_grant_mask();
+    pthread_sigmask(SIG_BLOCK, &grant, nullptr);  // as the runner spawns a task
+    if (!send_thread_grant(getpid(), 5)) _exit(10);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (granted_threads() != 0) _exit(11);  // delivered while blocked
+    sigset_t pending;
+    sigpending(&pending);
+    if (!sigismember(&pending, thread_grant_signal())) _exit(12);  // lost instead of kept pending
+    accept_thread_grants();
+    _exit(granted_after_waiting(5) == 5 ? 0 : 13);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "the child died of a signal: " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: not sent, 11: delivered while blocked, 12: not pending, 13: not applied";
 }
 
 // A signal without a value (kill -RTMIN by hand) is not a grant.
 TEST(ThreadGrant, ASignalWithoutAValueIsIgnored) {
   GrantScope scope;
   accept_thread_grants();
+  set_granted_threads(4);
   ASSERT_EQ(kill(getpid(), thread_grant_signal()), 0);
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_EQ(granted_threads(), 0);
+  EXPECT_EQ(granted_threads(), 4) << "a plain kill (value 0) was taken as a grant";
 }

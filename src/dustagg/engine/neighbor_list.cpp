@@ -130,8 +130,8 @@ void NeighborList::build(std::span<const Vec3> x, const Box& box) {
   valid_ = true;
   ++builds_;
 
-  int nparts = n > parallel_min_ ? engine_threads() : 1;
-  if (team_limit_ > 0) nparts = std::min(nparts, team_limit_);
+  // The System's team for this step (it also reads grants only between steps); alone, the threads now.
+  const int nparts = n > parallel_min_ ? (team_limit_ > 0 ? team_limit_ : engine_threads()) : 1;
   const bool bin_on_team = nparts >= kBinOnTeamMinThreads;
 
   Grid g;

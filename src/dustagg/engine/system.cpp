@@ -34,7 +34,7 @@ void System::set_box(double L, double Ldot) {
 // Small systems run on one thread: forking a team for a few hundred particles costs more than it
 // saves (kParallelMin). The results do not depend on this choice.
 int System::full_team() const {
-  return particles_.size() > parallel_min_ ? engine_threads() : 1;
+  return particles_.size() > parallel_min_ ? (threads_now_ > 0 ? threads_now_ : engine_threads()) : 1;
 }
 
 int System::team_size() const {
@@ -44,10 +44,12 @@ int System::team_size() const {
 
 // Only between steps: a step's predictor, contact phase and corrector must see one partition.
 int System::govern_team() {
+  threads_now_ = engine_threads();
   governed_team_ = governor_.team_for(step_, full_team(), static_cast<double>(particles_.size() + contacts_.size()), timers_.team);
   neighbors_.set_team_limit(governed_team_);
   const int team = team_size();
   timers_.team.largest_team = std::max(timers_.team.largest_team, team);
+  timers_.team.last_team = team;
   return team;
 }
 

@@ -196,6 +196,9 @@ class System final : public Stepper {
   NeighborList neighbors_;
   TeamGovernor governor_;
   int governed_team_ = 0;  // the governor's team for the current step; 0: the full team
+  // engine_threads() as the last govern_team read it: a grant arriving mid-step (a signal) is
+  // taken at the next step, so that every phase of a step sees one partition.
+  int threads_now_ = 0;
   StepTimers timers_;
   Counters counters_;
   double time_ = 0;

@@ -28,7 +28,7 @@ const ThreadBudget& current_thread_budget();
 // Threads granted to this process while it runs, replacing its budget's count (0: no grant, the
 // budget holds). Only `study run` grants them, to its tasks (study/thread_grant.hpp): the threads of
 // cores its other tasks have left idle, and taken back before it starts another task. Lock-free,
-// so a signal handler may set it; the engine reads it between steps (engine_threads).
+// so a signal handler may set it; the engine takes it between steps (System::govern_team).
 void set_granted_threads(int threads);
 int granted_threads();
 // The threads the engine's teams may use now: the grant when there is one, else the budget

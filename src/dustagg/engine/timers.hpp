@@ -12,6 +12,7 @@ struct TeamStats {
   long probes = 0;         // windows on the full team again, from a reduced one
   double last_wait = 0;    // run-queue wait (fraction of wall time) of the last window's worst thread
   int largest_team = 0;    // the most threads a step used (above the budget when `study run` lent idle cores)
+  int last_team = 0;       // the threads of the last step (not recorded in outputs)
 };
 
 struct StepTimers {

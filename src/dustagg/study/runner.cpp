@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <thread>
@@ -182,10 +183,15 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
   };
   std::map<pid_t, Running> running;
   const ThreadBudget share = opt.jobs > 1 ? task_share(opt.jobs, "study run --jobs " + std::to_string(opt.jobs)) : ThreadBudget{0, ""};
-  // Threads the runner hands out: its tasks' shares. With --jobs 1 the one task takes them all.
-  const int base = share.threads;
-  const int pool = base * opt.jobs;
+  // Threads the runner hands out: its tasks' shares, never more than its CPUs (under an affinity
+  // mask each task's share is the whole mask: nothing to lend). With --jobs 1 the one task takes
+  // them all. Where the user's OMP_NUM_THREADS or Slurm's CPUs per task set the tasks' threads
+  // (thread_budget.hpp), their teams are not the share, so nothing is lent either.
+  const bool budget_is_share = !std::getenv("OMP_NUM_THREADS") && !std::getenv("SLURM_CPUS_PER_TASK");
+  const int base = budget_is_share ? share.threads : 0;
+  const int pool = std::min(base * opt.jobs, usable_cpus());
   // Grants each running task the threads granted_teams says, signalling only those that change.
+  // A grant that cannot be queued (the pending-signal limit) leaves that task's team as it was.
   auto grant = [&](bool task_waiting) {
     if (base <= 0 || running.empty()) return;
     std::vector<double> work;
@@ -197,7 +203,7 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
       ++k;
     }
   };
-  bool interrupted = false;
+  bool interrupted = false, replan_failed = false;
   while (true) {
     while (!stop.load() && static_cast<int>(running.size()) < opt.jobs) {
       const long i = s.best_ready();
@@ -225,14 +231,24 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
     }
     auto it = running.find(pid);
     if (it == running.end()) continue;
-    const long i = s.index_of(it->second.id);
+    const std::string it_id = it->second.id;
+    const long i = s.index_of(it_id);
     running.erase(it);
     if (i < 0) continue;
     const auto k = static_cast<std::size_t>(i);
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && task_done(s.tasks[k]);
     s.state[k] = ok ? 2 : (interrupted ? 0 : 3);
-    // A threshold search's next cells are known as soon as a column's last sample is in.
-    if (ok && replan && !stop.load()) s.replan(replan());
+    // A threshold search's next cells are known as soon as a column's last sample is in. A plan
+    // that cannot be made now (an unreadable result) leaves this one to finish; the study's next
+    // round plans again.
+    if (ok && replan && !replan_failed && !stop.load()) {
+      try {
+        s.replan(replan());
+      } catch (const std::exception& e) {
+        replan_failed = true;
+        fmt::print(stderr, "dustagg: warning: study plan not renewed after {}: {}; finishing the tasks planned\n", it_id, e.what());
+      }
+    }
   }
   prog.update(s.tasks.size(), s.count(2), 0, s.count(3), true);
   prog.finish();
