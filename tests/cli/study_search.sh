@@ -2,8 +2,8 @@
 # Issue 16: the threshold-search mode of a study. Each (phi, v) column visits a prefix of its radius
 # ladder (nothing above the first rung whose sample mean bounces) and bisects only inside the
 # bracket; every run has early ends on; the results feed collect unchanged (m_v1 or its bounds,
-# particle-steps); a rerun runs nothing; the MPI farm (rounds across ranks) gives the serial
-# results; `study slurm` and `study task --index` refuse a search (its tasks are named by --id).
+# particle-steps); a rerun runs nothing; the MPI farm (replanned on rank 0, tasks sent to the
+# ranks by id) gives the local pool's results; `study slurm` and `study task --index` refuse a search (its tasks are named by --id).
 set -euo pipefail
 bin=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT

@@ -208,12 +208,13 @@ void add_study_command(CLI::App& app) {
     sigaction(SIGTERM, &sa, nullptr);
     // Rounds: a full grid is planned whole and takes one; a threshold search plans what its results
     // so far ask for, so each round's results may ask for more (study/search.hpp).
-    // The local runner replans a search as its tasks finish, so it needs one round.
+    // The runner replans a search as its tasks finish (rank 0 of the MPI farm), so one round
+    // normally does it; another follows only if a replan failed.
     std::vector<StudyTask> tasks = plan_study(spec, ra->dir);
-    const Replanner replan = spec.grid_mode == "search" ? Replanner([&] { return plan_study(spec, ra->dir); }) : Replanner{};
+    const Replanner replan = spec.grid_mode == "search" && rank == 0 ? Replanner([&] { return plan_study(spec, ra->dir); }) : Replanner{};
     RunnerReport r;
     for (bool first = true;; first = false) {
-      const RunnerReport round = ra->mpi ? run_tasks_mpi(tasks, opt, g_study_stop) : run_tasks_locally(tasks, opt, g_study_stop, replan);
+      const RunnerReport round = ra->mpi ? run_tasks_mpi(tasks, opt, g_study_stop, replan) : run_tasks_locally(tasks, opt, g_study_stop, replan);
       if (first) r.already_done = round.already_done;
       r.ran += round.ran;
       r.failed += round.failed;

@@ -33,15 +33,15 @@ namespace {
 // Starts the task's process with output to its log; returns the pid (or -1).
 // `share`: the task's threads when several tasks share this node's CPUs (threads 0: the task takes
 // the default of thread_budget.hpp, as a program run by hand would).
-pid_t spawn_task(const StudyTask& t, const RunnerOptions& opt, const ThreadBudget& share) {
+pid_t spawn_task(const std::string& id, const RunnerOptions& opt, const ThreadBudget& share) {
   fs::create_directories(opt.log_dir);
-  const std::string log = (fs::path(opt.log_dir) / (t.id + ".log")).string();
+  const std::string log = (fs::path(opt.log_dir) / (id + ".log")).string();
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  std::vector<std::string> argv_s{opt.program, "study", "task", opt.study_file, "-o", opt.study_dir, "--id", t.id};
+  std::vector<std::string> argv_s{opt.program, "study", "task", opt.study_file, "-o", opt.study_dir, "--id", id};
   if (opt.device != "cpu") argv_s.insert(argv_s.end(), {"--device", opt.device});
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
@@ -166,7 +166,7 @@ RunnerReport report_of(const Scheduler& s, std::size_t done_before) {
 
 int run_task_now(const StudyTask& task, const RunnerOptions& opt) {
   if (task_done(task)) return 0;
-  const pid_t pid = spawn_task(task, opt, ThreadBudget{0, ""});
+  const pid_t pid = spawn_task(task.id, opt, ThreadBudget{0, ""});
   if (pid < 0) return 127;
   return wait_for(pid);
 }
@@ -210,7 +210,7 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
       if (i < 0) break;
       grant(true);  // lent threads back before another task starts
       const auto k = static_cast<std::size_t>(i);
-      const pid_t pid = spawn_task(s.tasks[k], opt, share);
+      const pid_t pid = spawn_task(s.tasks[k].id, opt, share);
       if (pid < 0) { s.state[k] = 3; continue; }
       s.state[k] = 1;
       running[pid] = Running{s.tasks[k].id, base, s.priority[k]};
@@ -257,12 +257,13 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
   return r;
 }
 
-RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop) {
+RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop,
+                           const Replanner& replan) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   constexpr int kWork = 1, kDone = 2, kQuit = 3;
-  if (size < 2) return run_tasks_locally(tasks, opt, stop);
+  if (size < 2) return run_tasks_locally(tasks, opt, stop, replan);
   // Ranks on one node share its CPUs (the master, rank 0, only schedules).
   MPI_Comm node;
   MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
@@ -273,18 +274,22 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
   const int node_workers = std::max(1, node_ranks - master_here);
   if (rank != 0) {
     const ThreadBudget share = task_share(node_workers, "study run --mpi, " + std::to_string(node_workers) + " worker ranks on this node");
-    // Worker: ask for work by reporting (-1) first, then the result of each task.
-    long msg[2] = {-1, 0};
+    // Worker: ask for work ({0, 0}) first, then report each task's exit status ({1, rc}). A task is
+    // sent by its id, which names it in every plan of the study (the master's grows as a search's
+    // results come in); its process plans the study itself (`study task --id`).
+    long msg[2] = {0, 0};
     MPI_Send(msg, 2, MPI_LONG, 0, kDone, MPI_COMM_WORLD);
     while (true) {
-      long task = -1;
       MPI_Status st;
-      MPI_Recv(&task, 1, MPI_LONG, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+      MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+      int length = 0;
+      MPI_Get_count(&st, MPI_CHAR, &length);
+      std::string id(static_cast<std::size_t>(std::max(length, 0)), '\0');
+      MPI_Recv(id.data(), length, MPI_CHAR, 0, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (st.MPI_TAG == kQuit) break;
-      const pid_t pid = spawn_task(tasks[static_cast<std::size_t>(task)], opt, share);
-      const int rc = pid < 0 ? 127 : wait_for(pid);
-      msg[0] = task;
-      msg[1] = rc;
+      const pid_t pid = spawn_task(id, opt, share);
+      msg[0] = 1;
+      msg[1] = pid < 0 ? 127 : wait_for(pid);
       MPI_Send(msg, 2, MPI_LONG, 0, kDone, MPI_COMM_WORLD);
     }
     return {};
@@ -293,34 +298,48 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
   const std::size_t before = s.count(2);
   Progress prog(before, opt.progress);
   std::vector<int> idle;
-  int busy = 0, quit_sent = 0;
+  std::map<int, std::string> assigned;  // worker rank -> the id of its task
+  int quit_sent = 0;
+  bool replan_failed = false;
   while (quit_sent < size - 1) {
     long msg[2];
     MPI_Status st;
     MPI_Recv(msg, 2, MPI_LONG, MPI_ANY_SOURCE, kDone, MPI_COMM_WORLD, &st);
-    if (msg[0] >= 0) {
-      --busy;
-      const auto i = static_cast<std::size_t>(msg[0]);
-      s.state[i] = (msg[1] == 0 && task_done(tasks[i])) ? 2 : 3;
+    if (msg[0] == 1) {
+      const std::string id = assigned[st.MPI_SOURCE];
+      assigned.erase(st.MPI_SOURCE);
+      const long i = s.index_of(id);
+      const bool ok = i >= 0 && msg[1] == 0 && task_done(s.tasks[static_cast<std::size_t>(i)]);
+      if (i >= 0) s.state[static_cast<std::size_t>(i)] = ok ? 2 : 3;
+      if (ok && replan && !replan_failed && !stop.load()) {
+        try {
+          s.replan(replan());
+        } catch (const std::exception& e) {
+          replan_failed = true;
+          fmt::print(stderr, "dustagg: warning: study plan not renewed after {}: {}; finishing the tasks planned\n", id, e.what());
+        }
+      }
     }
     idle.push_back(st.MPI_SOURCE);
     // Hand out whatever is ready; idle workers wait while dependencies are still running.
     while (!idle.empty()) {
       const long i = stop.load() ? -1 : s.best_ready();
       if (i >= 0) {
-        s.state[static_cast<std::size_t>(i)] = 1;
-        MPI_Send(&i, 1, MPI_LONG, idle.back(), kWork, MPI_COMM_WORLD);
+        const auto k = static_cast<std::size_t>(i);
+        s.state[k] = 1;
+        const std::string& id = s.tasks[k].id;
+        MPI_Send(id.data(), static_cast<int>(id.size()), MPI_CHAR, idle.back(), kWork, MPI_COMM_WORLD);
+        assigned[idle.back()] = id;
         idle.pop_back();
-        ++busy;
         continue;
       }
-      if (busy == 0) {
-        for (int w : idle) { long z = 0; MPI_Send(&z, 1, MPI_LONG, w, kQuit, MPI_COMM_WORLD); ++quit_sent; }
+      if (assigned.empty()) {
+        for (int w : idle) { MPI_Send(nullptr, 0, MPI_CHAR, w, kQuit, MPI_COMM_WORLD); ++quit_sent; }
         idle.clear();
       }
       break;
     }
-    prog.update(s.tasks.size(), s.count(2), static_cast<std::size_t>(busy), s.count(3));
+    prog.update(s.tasks.size(), s.count(2), assigned.size(), s.count(3));
   }
   prog.update(s.tasks.size(), s.count(2), 0, s.count(3), true);
   prog.finish();

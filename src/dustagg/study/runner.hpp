@@ -40,9 +40,11 @@ using Replanner = std::function<std::vector<StudyTask>()>;
 // the old one (ids are stable).
 RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const RunnerOptions& opt,
                                const std::atomic<bool>& stop, const Replanner& replan = {});
-// Call from every rank after MPI_Init; rank 0 schedules, the others execute. Its plan is the
-// caller's for the whole call (every rank indexes the same list): a search grows it between calls.
-RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop);
+// Call from every rank after MPI_Init; rank 0 schedules (as the local pool does, `replan` on rank
+// 0 only), the others execute the tasks it sends them by id. Nothing is lent: the launcher fixes
+// each rank's share of its node.
+RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop,
+                           const Replanner& replan = {});
 
 // Runs one task as the runner does, waiting for it (the Slurm array entry point); returns the exit status.
 int run_task_now(const StudyTask& task, const RunnerOptions& opt);
