@@ -58,6 +58,8 @@ for f in text trunc trunc_header newer nan; do
   expect_error "export $f" "$w/e_$f*" "$bin" export "$w/$f.agg" -o "$w/e_$f.vtp"
 done
 expect_error "info missing file" "$w/none*" "$bin" info "$w/does-not-exist.agg"
+# The settle rules are for head-on impacts (docs/collisions.md, "Offset impacts").
+expect_error "collide --early-end on with an impact parameter" "$w/off*" "$bin" collide "$w/b.agg" --velocity 10 --impact-parameter 3 --early-end on -o "$w/off"
 
 # Filling factors outside (0, 0.74).
 for p in 0.8 0.74 0 -0.1 nan; do
