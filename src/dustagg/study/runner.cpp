@@ -11,11 +11,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <thread>
 
 #include "dustagg/engine/thread_budget.hpp"
+#include "dustagg/study/schedule.hpp"
+#include "dustagg/study/thread_grant.hpp"
 
 extern char** environ;
 
@@ -30,15 +33,15 @@ namespace {
 // Starts the task's process with output to its log; returns the pid (or -1).
 // `share`: the task's threads when several tasks share this node's CPUs (threads 0: the task takes
 // the default of thread_budget.hpp, as a program run by hand would).
-pid_t spawn_task(const StudyTask& t, const RunnerOptions& opt, const ThreadBudget& share) {
+pid_t spawn_task(const std::string& id, const RunnerOptions& opt, const ThreadBudget& share) {
   fs::create_directories(opt.log_dir);
-  const std::string log = (fs::path(opt.log_dir) / (t.id + ".log")).string();
+  const std::string log = (fs::path(opt.log_dir) / (id + ".log")).string();
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  std::vector<std::string> argv_s{opt.program, "study", "task", opt.study_file, "-o", opt.study_dir, "--id", t.id};
+  std::vector<std::string> argv_s{opt.program, "study", "task", opt.study_file, "-o", opt.study_dir, "--id", id};
   if (opt.device != "cpu") argv_s.insert(argv_s.end(), {"--device", opt.device});
   std::vector<char*> argv;
   for (auto& a : argv_s) argv.push_back(a.data());
@@ -58,8 +61,17 @@ pid_t spawn_task(const StudyTask& t, const RunnerOptions& opt, const ThreadBudge
   std::vector<char*> envp;
   for (auto& e : env_s) envp.push_back(e.data());
   envp.push_back(nullptr);
+  // The grant signal blocked until the task has its handler (study/thread_grant.hpp).
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t mask;
+  pthread_sigmask(SIG_BLOCK, nullptr, &mask);
+  sigaddset(&mask, thread_grant_signal());
+  posix_spawnattr_setsigmask(&attr, &mask);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK);
   pid_t pid = -1;
-  if (posix_spawn(&pid, opt.program.c_str(), &fa, nullptr, argv.data(), envp.data()) != 0) pid = -1;
+  if (posix_spawn(&pid, opt.program.c_str(), &fa, &attr, argv.data(), envp.data()) != 0) pid = -1;
+  posix_spawnattr_destroy(&attr);
   posix_spawn_file_actions_destroy(&fa);
   return pid;
 }
@@ -74,13 +86,31 @@ int wait_for(pid_t pid) {
 }
 
 struct Scheduler {
-  const std::vector<StudyTask>& tasks;
+  std::vector<StudyTask> tasks;
   std::vector<int> state;  // 0 waiting, 1 running, 2 done, 3 failed, 4 blocked by a failure
-  explicit Scheduler(const std::vector<StudyTask>& t) : tasks(t), state(t.size(), 0) {
-    for (std::size_t i = 0; i < t.size(); ++i) if (task_done(t[i])) state[i] = 2;
+  std::vector<double> priority;  // critical_path_work (study/schedule.hpp)
+  explicit Scheduler(const std::vector<StudyTask>& t) { replace(t, {}); }
+  // A new plan of the same study (ids are stable; it holds every task of the old one): the tasks
+  // keep their states, the new ones start waiting unless their outputs exist.
+  void replace(std::vector<StudyTask> t, const std::map<std::string, int>& kept) {
+    tasks = std::move(t);
+    state.assign(tasks.size(), 0);
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      const auto it = kept.find(tasks[i].id);
+      if (it != kept.end() && it->second != 2) state[i] = it->second;
+      else if (task_done(tasks[i])) state[i] = 2;
+    }
+    priority = critical_path_work(tasks);
   }
-  // The next runnable task, or -1; marks tasks whose dependencies failed.
-  long next() {
+  void replan(std::vector<StudyTask> t) {
+    std::map<std::string, int> kept;
+    for (std::size_t i = 0; i < tasks.size(); ++i) kept[tasks[i].id] = state[i];
+    replace(std::move(t), kept);
+  }
+  // The runnable task with the longest chain of work ahead (the first listed among equals), or -1;
+  // marks tasks whose dependencies failed. Does not start it.
+  long best_ready() {
+    long best = -1;
     for (std::size_t i = 0; i < tasks.size(); ++i) {
       if (state[i] != 0) continue;
       bool ready = true;
@@ -88,36 +118,36 @@ struct Scheduler {
         if (state[d] == 3 || state[d] == 4) { state[i] = 4; ready = false; break; }
         if (state[d] != 2) ready = false;
       }
-      if (ready) { state[i] = 1; return static_cast<long>(i); }
+      if (ready && (best < 0 || priority[i] > priority[static_cast<std::size_t>(best)])) best = static_cast<long>(i);
     }
-    return -1;
+    return best;
   }
-  bool all_settled() const {
-    for (int s : state) if (s == 0 || s == 1) return false;
-    return true;
+  long index_of(const std::string& id) const {
+    for (std::size_t i = 0; i < tasks.size(); ++i) if (tasks[i].id == id) return static_cast<long>(i);
+    return -1;
   }
   std::size_t count(int s) const { std::size_t n = 0; for (int x : state) n += (x == s); return n; }
 };
 
 class Progress {
  public:
-  Progress(std::size_t total, std::size_t done_before, bool on) : total_(total), before_(done_before), on_(on) {}
-  void update(std::size_t done, std::size_t running, std::size_t failed, bool force = false) {
+  Progress(std::size_t done_before, bool on) : before_(done_before), on_(on) {}
+  void update(std::size_t total, std::size_t done, std::size_t running, std::size_t failed, bool force = false) {
     if (!on_) return;
     const auto now = std::chrono::steady_clock::now();
     if (!force && std::chrono::duration<double>(now - last_).count() < (isatty(2) ? 1.0 : 20.0)) return;
     last_ = now;
     const double el = std::chrono::duration<double>(now - t0_).count();
     const std::size_t newly = done - before_;
-    const double eta = newly ? el / newly * (total_ - done) : -1;
+    const double eta = newly ? el / newly * (total - done) : -1;
     fmt::print(stderr, "{}[study] {}/{} tasks done, {} running, {} failed, elapsed {:.0f} s, ETA {}{}", isatty(2) ? "\r" : "",
-               done, total_, running, failed, el, eta < 0 ? std::string("?") : fmt::format("{:.0f} s", eta),
+               done, total, running, failed, el, eta < 0 ? std::string("?") : fmt::format("{:.0f} s", eta),
                isatty(2) ? "   " : "\n");
   }
   void finish() { if (on_ && isatty(2)) fmt::print(stderr, "\n"); }
 
  private:
-  std::size_t total_, before_;
+  std::size_t before_;
   bool on_;
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now(), last_{};
 };
@@ -136,30 +166,61 @@ RunnerReport report_of(const Scheduler& s, std::size_t done_before) {
 
 int run_task_now(const StudyTask& task, const RunnerOptions& opt) {
   if (task_done(task)) return 0;
-  const pid_t pid = spawn_task(task, opt, ThreadBudget{0, ""});
+  const pid_t pid = spawn_task(task.id, opt, ThreadBudget{0, ""});
   if (pid < 0) return 127;
   return wait_for(pid);
 }
 
-RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop) {
+RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop,
+                               const Replanner& replan) {
   Scheduler s(tasks);
   const std::size_t before = s.count(2);
-  Progress prog(tasks.size(), before, opt.progress);
-  std::map<pid_t, std::size_t> running;
+  Progress prog(before, opt.progress);
+  struct Running {
+    std::string id;
+    int team = 0;       // threads granted now (0: its share, never changed)
+    double work = 0;    // its critical path (the remainder of lent threads goes to the most)
+  };
+  std::map<pid_t, Running> running;
   const ThreadBudget share = opt.jobs > 1 ? task_share(opt.jobs, "study run --jobs " + std::to_string(opt.jobs)) : ThreadBudget{0, ""};
-  bool interrupted = false;
+  // Threads the runner hands out: its tasks' shares, never more than its CPUs (under an affinity
+  // mask each task's share is the whole mask: nothing to lend). With --jobs 1 the one task takes
+  // them all. Where the user's OMP_NUM_THREADS or Slurm's CPUs per task set the tasks' threads
+  // (thread_budget.hpp), their teams are not the share, so nothing is lent either.
+  const bool budget_is_share = !std::getenv("OMP_NUM_THREADS") && !std::getenv("SLURM_CPUS_PER_TASK");
+  const int base = budget_is_share ? share.threads : 0;
+  const int pool = std::min(base * opt.jobs, usable_cpus());
+  // Grants each running task the threads granted_teams says, signalling only those that change.
+  // A grant that cannot be queued (the pending-signal limit) leaves that task's team as it was.
+  auto grant = [&](bool task_waiting) {
+    if (base <= 0 || running.empty()) return;
+    std::vector<double> work;
+    for (const auto& [pid, r] : running) work.push_back(r.work);
+    const std::vector<int> team = granted_teams(pool, base, work, task_waiting);
+    std::size_t k = 0;
+    for (auto& [pid, r] : running) {
+      if (team[k] != r.team && send_thread_grant(pid, team[k])) r.team = team[k];
+      ++k;
+    }
+  };
+  bool interrupted = false, replan_failed = false;
   while (true) {
     while (!stop.load() && static_cast<int>(running.size()) < opt.jobs) {
-      const long i = s.next();
+      const long i = s.best_ready();
       if (i < 0) break;
-      const pid_t pid = spawn_task(tasks[static_cast<std::size_t>(i)], opt, share);
-      if (pid < 0) { s.state[static_cast<std::size_t>(i)] = 3; continue; }
-      running[pid] = static_cast<std::size_t>(i);
+      grant(true);  // lent threads back before another task starts
+      const auto k = static_cast<std::size_t>(i);
+      const pid_t pid = spawn_task(s.tasks[k].id, opt, share);
+      if (pid < 0) { s.state[k] = 3; continue; }
+      s.state[k] = 1;
+      running[pid] = Running{s.tasks[k].id, base, s.priority[k]};
     }
+    if (!stop.load()) grant(static_cast<int>(running.size()) >= opt.jobs && s.best_ready() >= 0);
+    prog.update(s.tasks.size(), s.count(2), running.size(), s.count(3));
     if (stop.load() && !interrupted) {
       interrupted = true;
       // Each task checkpoints on SIGTERM and resumes on the next `study run`.
-      for (const auto& [pid, i] : running) { (void)i; kill(pid, SIGTERM); }
+      for (const auto& [pid, r] : running) { (void)r; kill(pid, SIGTERM); }
     }
     if (running.empty()) break;
     int status = 0;
@@ -170,24 +231,39 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
     }
     auto it = running.find(pid);
     if (it == running.end()) continue;
-    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && task_done(tasks[it->second]);
-    s.state[it->second] = ok ? 2 : (interrupted ? 0 : 3);
+    const std::string it_id = it->second.id;
+    const long i = s.index_of(it_id);
     running.erase(it);
-    prog.update(s.count(2), running.size(), s.count(3));
+    if (i < 0) continue;
+    const auto k = static_cast<std::size_t>(i);
+    const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && task_done(s.tasks[k]);
+    s.state[k] = ok ? 2 : (interrupted ? 0 : 3);
+    // A threshold search's next cells are known as soon as a column's last sample is in. A plan
+    // that cannot be made now (an unreadable result) leaves this one to finish; the study's next
+    // round plans again.
+    if (ok && replan && !replan_failed && !stop.load()) {
+      try {
+        s.replan(replan());
+      } catch (const std::exception& e) {
+        replan_failed = true;
+        fmt::print(stderr, "dustagg: warning: study plan not renewed after {}: {}; finishing the tasks planned\n", it_id, e.what());
+      }
+    }
   }
-  prog.update(s.count(2), 0, s.count(3), true);
+  prog.update(s.tasks.size(), s.count(2), 0, s.count(3), true);
   prog.finish();
   RunnerReport r = report_of(s, before);
   r.interrupted = interrupted;
   return r;
 }
 
-RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop) {
+RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop,
+                           const Replanner& replan) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   constexpr int kWork = 1, kDone = 2, kQuit = 3;
-  if (size < 2) return run_tasks_locally(tasks, opt, stop);
+  if (size < 2) return run_tasks_locally(tasks, opt, stop, replan);
   // Ranks on one node share its CPUs (the master, rank 0, only schedules).
   MPI_Comm node;
   MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &node);
@@ -198,55 +274,74 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
   const int node_workers = std::max(1, node_ranks - master_here);
   if (rank != 0) {
     const ThreadBudget share = task_share(node_workers, "study run --mpi, " + std::to_string(node_workers) + " worker ranks on this node");
-    // Worker: ask for work by reporting (-1) first, then the result of each task.
-    long msg[2] = {-1, 0};
+    // Worker: ask for work ({0, 0}) first, then report each task's exit status ({1, rc}). A task is
+    // sent by its id, which names it in every plan of the study (the master's grows as a search's
+    // results come in); its process plans the study itself (`study task --id`).
+    long msg[2] = {0, 0};
     MPI_Send(msg, 2, MPI_LONG, 0, kDone, MPI_COMM_WORLD);
     while (true) {
-      long task = -1;
       MPI_Status st;
-      MPI_Recv(&task, 1, MPI_LONG, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+      MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+      int length = 0;
+      MPI_Get_count(&st, MPI_CHAR, &length);
+      std::string id(static_cast<std::size_t>(std::max(length, 0)), '\0');
+      MPI_Recv(id.data(), length, MPI_CHAR, 0, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
       if (st.MPI_TAG == kQuit) break;
-      const pid_t pid = spawn_task(tasks[static_cast<std::size_t>(task)], opt, share);
-      const int rc = pid < 0 ? 127 : wait_for(pid);
-      msg[0] = task;
-      msg[1] = rc;
+      const pid_t pid = spawn_task(id, opt, share);
+      msg[0] = 1;
+      msg[1] = pid < 0 ? 127 : wait_for(pid);
       MPI_Send(msg, 2, MPI_LONG, 0, kDone, MPI_COMM_WORLD);
     }
     return {};
   }
   Scheduler s(tasks);
   const std::size_t before = s.count(2);
-  Progress prog(tasks.size(), before, opt.progress);
+  Progress prog(before, opt.progress);
   std::vector<int> idle;
-  int busy = 0, quit_sent = 0;
+  std::map<int, std::string> assigned;  // worker rank -> the id of its task
+  int quit_sent = 0;
+  bool replan_failed = false;
   while (quit_sent < size - 1) {
     long msg[2];
     MPI_Status st;
     MPI_Recv(msg, 2, MPI_LONG, MPI_ANY_SOURCE, kDone, MPI_COMM_WORLD, &st);
-    if (msg[0] >= 0) {
-      --busy;
-      const auto i = static_cast<std::size_t>(msg[0]);
-      s.state[i] = (msg[1] == 0 && task_done(tasks[i])) ? 2 : 3;
+    if (msg[0] == 1) {
+      const std::string id = assigned[st.MPI_SOURCE];
+      assigned.erase(st.MPI_SOURCE);
+      const long i = s.index_of(id);
+      const bool ok = i >= 0 && msg[1] == 0 && task_done(s.tasks[static_cast<std::size_t>(i)]);
+      if (i >= 0) s.state[static_cast<std::size_t>(i)] = ok ? 2 : 3;
+      if (ok && replan && !replan_failed && !stop.load()) {
+        try {
+          s.replan(replan());
+        } catch (const std::exception& e) {
+          replan_failed = true;
+          fmt::print(stderr, "dustagg: warning: study plan not renewed after {}: {}; finishing the tasks planned\n", id, e.what());
+        }
+      }
     }
     idle.push_back(st.MPI_SOURCE);
     // Hand out whatever is ready; idle workers wait while dependencies are still running.
     while (!idle.empty()) {
-      const long i = stop.load() ? -1 : s.next();
+      const long i = stop.load() ? -1 : s.best_ready();
       if (i >= 0) {
-        MPI_Send(&i, 1, MPI_LONG, idle.back(), kWork, MPI_COMM_WORLD);
+        const auto k = static_cast<std::size_t>(i);
+        s.state[k] = 1;
+        const std::string& id = s.tasks[k].id;
+        MPI_Send(id.data(), static_cast<int>(id.size()), MPI_CHAR, idle.back(), kWork, MPI_COMM_WORLD);
+        assigned[idle.back()] = id;
         idle.pop_back();
-        ++busy;
         continue;
       }
-      if (busy == 0) {
-        for (int w : idle) { long z = 0; MPI_Send(&z, 1, MPI_LONG, w, kQuit, MPI_COMM_WORLD); ++quit_sent; }
+      if (assigned.empty()) {
+        for (int w : idle) { MPI_Send(nullptr, 0, MPI_CHAR, w, kQuit, MPI_COMM_WORLD); ++quit_sent; }
         idle.clear();
       }
       break;
     }
-    prog.update(s.count(2), static_cast<std::size_t>(busy), s.count(3));
+    prog.update(s.tasks.size(), s.count(2), assigned.size(), s.count(3));
   }
-  prog.update(s.count(2), 0, s.count(3), true);
+  prog.update(s.tasks.size(), s.count(2), 0, s.count(3), true);
   prog.finish();
   RunnerReport r = report_of(s, before);
   r.interrupted = stop.load();
