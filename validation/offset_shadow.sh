@@ -40,26 +40,27 @@ done
 [[ -x $bin ]] || { echo "offset_shadow.sh: error: no dustagg at $bin (build first)" >&2; exit 2; }
 for s in "${spheres[@]}"; do [[ -f $s ]] || { echo "offset_shadow.sh: error: $s: no such file" >&2; exit 2; }; done
 mkdir -p "$out/runs"
-# One line per run: sphere, offset fraction, b in r1, run directory; R is the radius the sphere
-# was cut at (`dustagg info`: properties.radius_r1, the R of the collision's t_end).
-plan=$out/plan.txt
-: >"$plan"
+# One run per sphere and offset: b = f 2R in r1, where R is the radius the sphere was cut at
+# (`dustagg info`: properties.radius_r1, the R of the collision's t_end). The run's name holds
+# what sets it (sphere, offset, velocity, C_end), so a rerun with other settings runs anew.
+start=$(date +%s)
+rc=0
+running=0
 for s in "${spheres[@]}"; do
-  R=$("$bin" info "$s" --json | python3 -c 'import json,sys; d = json.load(sys.stdin); print(d["properties"].get("radius_r1", d["radius_r1"]))')
+  R=$("$bin" info "$s" --json | python3 -c 'import json, sys; print(json.load(sys.stdin)["properties"]["radius_r1"])')
   for f in $offsets; do
     b=$(awk -v R="$R" -v f="$f" 'BEGIN { printf "%.3f", 2 * R * f }')
-    echo "$s $f $b $out/runs/$(basename "$s" .agg)_b${f}_v${velocity}" >>"$plan"
+    dir=$out/runs/$(basename "$s" .agg)_b${f}_v${velocity}_c${cend}
+    [[ -f $dir/summary.json ]] && continue
+    # Each run on one thread, --jobs at a time; the seed is fixed, so a rerun gives the same bits.
+    "$bin" collide "$s" --velocity "$velocity" --seed 1 --impact-parameter "$b" --end-coefficient "$cend" \
+      --early-end shadow --threads 1 -o "$dir" >>"$dir.log" 2>&1 &
+    running=$((running + 1))
+    if [[ $running -ge $jobs ]]; then wait -n || rc=1; running=$((running - 1)); fi
   done
 done
-start=$(date +%s)
-# Each run on one thread, --jobs at a time; the seed is fixed, so a rerun gives the same bits.
-run_one() {
-  local s=$1 f=$2 b=$3 dir=$4
-  [[ -f $dir/summary.json ]] && return 0
-  "$bin" collide "$s" --velocity "$velocity" --seed 1 --impact-parameter "$b" --end-coefficient "$cend" \
-    --early-end shadow --threads 1 -o "$dir" >"$dir.log" 2>&1 || { echo "offset_shadow.sh: $dir failed: $(tail -1 "$dir.log")" >&2; return 1; }
-}
-export -f run_one; export bin velocity cend
-xargs -P "$jobs" -L 1 bash -c 'run_one "$@"' _ <"$plan"
+while [[ $running -gt 0 ]]; do wait -n || rc=1; running=$((running - 1)); done
+[[ $rc -eq 0 ]] || echo "offset_shadow.sh: some runs failed (their logs: $out/runs/*.log); the table holds the rest" >&2
 echo "offset shadow runs finished in $(( $(date +%s) - start )) s (wall, this machine)"
-python3 "$here/validation/early_end_table.py" "$out"
+python3 "$here/validation/early_end_table.py" "$out" || rc=1
+exit $rc

@@ -45,7 +45,7 @@ PY
 "$bin" study run "$w/search.toml" -o "$w/s" --jobs 1 -q >"$w/again.log" 2>&1
 grep -q " 0 run now" "$w/again.log" || { echo "rerun ran tasks again: $(grep 'run now' "$w/again.log")"; exit 1; }
 
-mpirun --allow-run-as-root --oversubscribe -np 2 "$bin" study run "$w/search.toml" -o "$w/mpi" --mpi -q >"$w/mpi.log" 2>&1 \
+mpirun --allow-run-as-root --oversubscribe -np 3 "$bin" study run "$w/search.toml" -o "$w/mpi" --mpi -q >"$w/mpi.log" 2>&1 \
   || { echo "MPI search failed: $(tail -3 "$w/mpi.log")"; exit 1; }
 physics() { cut -d, -f1-14 "$1/results.csv" | sort; }
 diff <(physics "$w/s") <(physics "$w/mpi") || { echo "MPI search differs from the local one"; exit 1; }

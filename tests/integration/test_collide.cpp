@@ -129,11 +129,55 @@ TEST(Collide, SlowCollisionSticksAndBooksClose) {
   }
 }
 
-// Early ends (issue 16): a grazing collision (impact parameter 15 r1 for two R = 8 r1 spheres) at
-// 10 m/s bounces. Run to t_end in shadow mode, the bouncing rule says where it would have stopped
-// and what it would have concluded; run with --early-end on, the run stops exactly there (the same
-// step: the rules are evaluated at the same samples), with the outcome of the full run.
-TEST(Collide, GrazingBounceEndsEarlyWhereShadowModeSaysItWould) {
+// Head-on at 10 m/s the pair settles before t_end. Run to t_end in shadow mode, the first rule that
+// fires says where it would have stopped and what it would have concluded; run with --early-end
+// on, the run stops exactly there (the same step: the rules are evaluated at the same samples),
+// with the outcome of the full run.
+TEST(Collide, HeadOnRunEndsEarlyWhereShadowModeSaysItWould) {
+  const std::string path = make_sphere_file("s8.agg", 8, 0.5, 3);
+  std::atomic<bool> stop{false};
+  CollisionConfig cfg;
+  cfg.v_imp_m_s = 10;
+  cfg.seed = 1;
+  cfg.progress = false;
+  cfg.early_end = EarlyEnd::Shadow;
+  const fs::path full = fresh_dir("headon-full");
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), full.string(), stop), RunStatus::Finished);
+  cfg.early_end = EarlyEnd::On;
+  const fs::path early = fresh_dir("headon-early");
+  ASSERT_EQ(run_collision(cfg, inputs_for(path), early.string(), stop), RunStatus::Finished);
+  const auto a = read_json(full / "summary.json"), b = read_json(early / "summary.json");
+  EXPECT_FALSE(a["ended_early"].get<bool>());
+  const auto& sh = a["early_end"];
+  EXPECT_EQ(sh["mode"], "shadow");
+  ASSERT_FALSE(sh["rule"].is_null()) << "no rule fired before t_end, so this tests nothing";
+  EXPECT_EQ(sh["outcome_at_stop"], a["outcome"]);
+  EXPECT_EQ(sh["outcome_at_t_end"], a["outcome"]);
+  EXPECT_LT(sh["fraction_of_t_end"].get<double>(), 0.8);
+  EXPECT_TRUE(b["ended_early"].get<bool>());
+  EXPECT_EQ(b["config"]["early_end"], "on");
+  EXPECT_EQ(b["early_end"]["rule"], sh["rule"]);
+  EXPECT_EQ(b["steps"], sh["steps_at_stop"]);
+  EXPECT_EQ(b["early_end"]["t_stop_s"], sh["t_stop_s"]);
+  EXPECT_EQ(b["f_gro"], sh["f_gro_at_stop"]);
+  EXPECT_LT(b["steps"].get<int64_t>(), a["steps"].get<int64_t>());
+  EXPECT_EQ(b["outcome"], a["outcome"]);
+  EXPECT_LT(b["energy_error_rel"].get<double>(), 1e-3);
+  // The last energetics row is the sample the run stopped at.
+  std::ifstream csv(early / "timeseries.csv");
+  std::string line, last;
+  while (std::getline(csv, line)) last = line;
+  ASSERT_FALSE(last.empty());
+  const double t_stop = b["steps"].get<double>() * b["config"]["dt_tc"].get<double>() * b["constants"]["t_c_s"].get<double>();
+  EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), t_stop, 1e-9 * t_stop);
+  EXPECT_NEAR(b["early_end"]["t_stop_s"].get<double>(), t_stop, 1e-9 * t_stop);
+}
+
+// A grazing impact (b = 15 r1 on R = 8 r1 spheres) at 10 m/s bounces: shadow mode records the
+// bouncing rule as for a head-on run, but --early-end on is refused before anything is written:
+// the rules read the approach along the impact axis, which an offset pair's rotation drives
+// (docs/collisions.md, "Offset impacts").
+TEST(Collide, OffsetImpactRecordsTheRulesInShadowModeAndRefusesEarlyEnds) {
   const std::string path = make_sphere_file("s8.agg", 8, 0.5, 3);
   std::atomic<bool> stop{false};
   CollisionConfig cfg;
@@ -144,38 +188,17 @@ TEST(Collide, GrazingBounceEndsEarlyWhereShadowModeSaysItWould) {
   cfg.early_end = EarlyEnd::Shadow;
   const fs::path full = fresh_dir("graze-full");
   ASSERT_EQ(run_collision(cfg, inputs_for(path), full.string(), stop), RunStatus::Finished);
-  cfg.early_end = EarlyEnd::On;
-  const fs::path early = fresh_dir("graze-early");
-  ASSERT_EQ(run_collision(cfg, inputs_for(path), early.string(), stop), RunStatus::Finished);
-  const auto a = read_json(full / "summary.json"), b = read_json(early / "summary.json");
+  const auto a = read_json(full / "summary.json");
   ASSERT_EQ(a["outcome"], "bounce") << "the scenario must bounce, or this tests nothing";
-  EXPECT_FALSE(a["ended_early"].get<bool>());
   const auto& sh = a["early_end"];
-  EXPECT_EQ(sh["mode"], "shadow");
   ASSERT_EQ(sh["rule"], "apart_receding");
   EXPECT_EQ(sh["outcome_at_stop"], a["outcome"]);
-  EXPECT_EQ(sh["outcome_at_t_end"], a["outcome"]);
   EXPECT_TRUE(sh["rules"]["turned_back_joined"].is_null());
-  EXPECT_LT(sh["fraction_of_t_end"].get<double>(), 0.5);
-  EXPECT_TRUE(b["ended_early"].get<bool>());
-  EXPECT_EQ(b["config"]["early_end"], "on");
-  EXPECT_EQ(b["early_end"]["rule"], "apart_receding");
-  EXPECT_EQ(b["steps"], sh["steps_at_stop"]);
-  EXPECT_EQ(b["early_end"]["t_stop_s"], sh["t_stop_s"]);
-  EXPECT_EQ(b["f_gro"], sh["f_gro_at_stop"]);
-  EXPECT_LT(b["steps"].get<int64_t>(), a["steps"].get<int64_t>() / 2);
-  EXPECT_EQ(b["outcome"], a["outcome"]);
-  EXPECT_EQ(b["n_largest"], a["n_largest"]);
-  EXPECT_EQ(b["n_second"], a["n_second"]);
-  EXPECT_LT(b["energy_error_rel"].get<double>(), 1e-3);
-  // The last energetics row is the sample the run stopped at.
-  std::ifstream csv(early / "timeseries.csv");
-  std::string line, last;
-  while (std::getline(csv, line)) last = line;
-  ASSERT_FALSE(last.empty());
-  const double t_stop = b["steps"].get<double>() * b["config"]["dt_tc"].get<double>() * b["constants"]["t_c_s"].get<double>();
-  EXPECT_NEAR(std::stod(last.substr(0, last.find(','))), t_stop, 1e-9 * t_stop);
-  EXPECT_NEAR(b["early_end"]["t_stop_s"].get<double>(), t_stop, 1e-9 * t_stop);
+  cfg.early_end = EarlyEnd::On;
+  const fs::path early = fresh_dir("graze-early");
+  EXPECT_THROW(run_collision(cfg, inputs_for(path), early.string(), stop), InputError);
+  EXPECT_FALSE(fs::exists(early / "summary.json"));
+  EXPECT_FALSE(fs::exists(early / "checkpoint.bin"));
 }
 
 TEST(Collide, SameSeedSameSummaryAndResumeIsExact) {

@@ -210,7 +210,8 @@ void add_study_command(CLI::App& app) {
     // so far ask for, so each round's results may ask for more (study/search.hpp).
     // The runner replans a search as its tasks finish (rank 0 of the MPI farm), so one round
     // normally does it; another follows only if a replan failed.
-    std::vector<StudyTask> tasks = plan_study(spec, ra->dir);
+    // Only rank 0 plans: the farm's workers run the tasks it sends them by id.
+    std::vector<StudyTask> tasks = rank == 0 ? plan_study(spec, ra->dir) : std::vector<StudyTask>{};
     const Replanner replan = spec.grid_mode == "search" && rank == 0 ? Replanner([&] { return plan_study(spec, ra->dir); }) : Replanner{};
     RunnerReport r;
     for (bool first = true;; first = false) {
@@ -224,12 +225,16 @@ void add_study_command(CLI::App& app) {
       if (ra->mpi) MPI_Barrier(MPI_COMM_WORLD);  // every rank replans from the same finished files
       int more = 0;
       if (rank == 0 && !r.failed && !r.interrupted && round.ran > 0) {
-        tasks = plan_study(spec, ra->dir);
-        for (const auto& t : tasks) more |= !task_done(t);
+        try {
+          tasks = plan_study(spec, ra->dir);
+          for (const auto& t : tasks) more |= !task_done(t);
+        } catch (const std::exception& e) {
+          // Not thrown past the broadcast, which the farm's workers wait in.
+          fmt::print(stderr, "dustagg: warning: study not planned again: {}; rerun `study run` to go on\n", e.what());
+        }
       }
       if (ra->mpi) MPI_Bcast(&more, 1, MPI_INT, 0, MPI_COMM_WORLD);
       if (!more) break;
-      if (rank != 0) tasks = plan_study(spec, ra->dir);
     }
     if (ra->mpi) MPI_Finalize();
     if (rank != 0) return;

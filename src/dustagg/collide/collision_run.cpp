@@ -84,6 +84,12 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
 
 RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, const std::string& dir,
                         const CollisionCallbacks& cb) {
+  // The settle rules read the approach along the impact axis (delta_agg and K_agg of PHYSICS.md
+  // 8.6), which an offset pair's rotation drives as well as its neck: in the offset shadow runs a
+  // stick called at 0.13 t_end bounced at 0.76 (docs/collisions.md, "Offset impacts").
+  if (cfg.early_end == EarlyEnd::On && cfg.impact_parameter_r1 != 0)
+    throw InputError("--early-end", "on is for head-on impacts: the settle rules are not valid with an impact parameter "
+                                    "(docs/collisions.md, \"Offset impacts\"); use off, or shadow to record them");
   const auto wall0 = std::chrono::steady_clock::now();
   const MaterialConstants mc = derive_constants(in.a.material);
   const nlohmann::json identity = collision_identity(cfg, in);

@@ -35,12 +35,6 @@ void print_timing_breakdown(const std::string& summary_path) {
 }  // namespace
 
 RunStatus run_collide(const CollideRequest& req, const std::atomic<bool>& stop, const StepperFactory& backend) {
-  // The settle rules read the approach along the impact axis (delta_agg and K_agg of PHYSICS.md
-  // 8.6), which an offset pair's rotation drives as well as its neck: in the offset shadow runs a
-  // stick called at 0.13 t_end bounced at 0.76 (docs/collisions.md, "Offset impacts").
-  if (req.cfg.early_end == EarlyEnd::On && req.cfg.impact_parameter_r1 != 0)
-    throw InputError("--early-end", "on is for head-on impacts: the settle rules are not valid with an impact parameter "
-                                    "(docs/collisions.md, \"Offset impacts\"); use off, or shadow to record them");
   CollisionInputs in;
   in.path_a = req.a;
   in.path_b = req.b.empty() ? req.a : req.b;
