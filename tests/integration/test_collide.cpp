@@ -133,14 +133,23 @@ TEST(Collide, SlowCollisionSticksAndBooksClose) {
 // fires says where it would have stopped and what it would have concluded; run with --early-end
 // on, the run stops exactly there (the same step: the rules are evaluated at the same samples),
 // with the outcome of the full run.
-TEST(Collide, HeadOnRunEndsEarlyWhereShadowModeSaysItWould) {
-  const std::string path = make_sphere_file("s8.agg", 8, 0.5, 3);
-  std::atomic<bool> stop{false};
+namespace {
+// The two early-end scenarios below: two copies of one R = 8 r1 sphere at 10 m/s, in shadow mode.
+CollisionConfig shadow_run_at_10_m_per_s(double impact_parameter_r1) {
   CollisionConfig cfg;
   cfg.v_imp_m_s = 10;
   cfg.seed = 1;
+  cfg.impact_parameter_r1 = impact_parameter_r1;
   cfg.progress = false;
   cfg.early_end = EarlyEnd::Shadow;
+  return cfg;
+}
+}  // namespace
+
+TEST(Collide, HeadOnRunEndsEarlyWhereShadowModeSaysItWould) {
+  const std::string path = make_sphere_file("s8.agg", 8, 0.5, 3);
+  std::atomic<bool> stop{false};
+  CollisionConfig cfg = shadow_run_at_10_m_per_s(0);
   const fs::path full = fresh_dir("headon-full");
   ASSERT_EQ(run_collision(cfg, inputs_for(path), full.string(), stop), RunStatus::Finished);
   cfg.early_end = EarlyEnd::On;
@@ -180,12 +189,7 @@ TEST(Collide, HeadOnRunEndsEarlyWhereShadowModeSaysItWould) {
 TEST(Collide, OffsetImpactRecordsTheRulesInShadowModeAndRefusesEarlyEnds) {
   const std::string path = make_sphere_file("s8.agg", 8, 0.5, 3);
   std::atomic<bool> stop{false};
-  CollisionConfig cfg;
-  cfg.v_imp_m_s = 10;
-  cfg.seed = 1;
-  cfg.impact_parameter_r1 = 15;
-  cfg.progress = false;
-  cfg.early_end = EarlyEnd::Shadow;
+  CollisionConfig cfg = shadow_run_at_10_m_per_s(15);
   const fs::path full = fresh_dir("graze-full");
   ASSERT_EQ(run_collision(cfg, inputs_for(path), full.string(), stop), RunStatus::Finished);
   const auto a = read_json(full / "summary.json");

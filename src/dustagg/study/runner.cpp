@@ -107,6 +107,19 @@ struct Scheduler {
     for (std::size_t i = 0; i < tasks.size(); ++i) kept[tasks[i].id] = state[i];
     replace(std::move(t), kept);
   }
+  // After task `after` finished: a threshold search's next cells are known as soon as a column's
+  // last sample is in. A plan that cannot be made now (an unreadable result) leaves this one to
+  // finish, and no other is asked for in this call; the study's next round plans again.
+  void renew(const Replanner& replanner, const std::string& after) {
+    if (!replanner || renewal_failed) return;
+    try {
+      replan(replanner());
+    } catch (const std::exception& e) {
+      renewal_failed = true;
+      fmt::print(stderr, "dustagg: warning: study plan not renewed after {}: {}; finishing the tasks planned\n", after, e.what());
+    }
+  }
+  bool renewal_failed = false;
   // The runnable task with the longest chain of work ahead (the first listed among equals), or -1;
   // marks tasks whose dependencies failed. Does not start it.
   long best_ready() {
@@ -203,7 +216,7 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
       ++k;
     }
   };
-  bool interrupted = false, replan_failed = false;
+  bool interrupted = false;
   while (true) {
     while (!stop.load() && static_cast<int>(running.size()) < opt.jobs) {
       const long i = s.best_ready();
@@ -238,17 +251,7 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
     const auto k = static_cast<std::size_t>(i);
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && task_done(s.tasks[k]);
     s.state[k] = ok ? 2 : (interrupted ? 0 : 3);
-    // A threshold search's next cells are known as soon as a column's last sample is in. A plan
-    // that cannot be made now (an unreadable result) leaves this one to finish; the study's next
-    // round plans again.
-    if (ok && replan && !replan_failed && !stop.load()) {
-      try {
-        s.replan(replan());
-      } catch (const std::exception& e) {
-        replan_failed = true;
-        fmt::print(stderr, "dustagg: warning: study plan not renewed after {}: {}; finishing the tasks planned\n", it_id, e.what());
-      }
-    }
+    if (ok && !stop.load()) s.renew(replan, it_id);
   }
   prog.update(s.tasks.size(), s.count(2), 0, s.count(3), true);
   prog.finish();
@@ -300,7 +303,6 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
   std::vector<int> idle;
   std::map<int, std::string> assigned;  // worker rank -> the id of its task
   int quit_sent = 0;
-  bool replan_failed = false;
   while (quit_sent < size - 1) {
     long msg[2];
     MPI_Status st;
@@ -311,14 +313,7 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
       const long i = s.index_of(id);
       const bool ok = i >= 0 && msg[1] == 0 && task_done(s.tasks[static_cast<std::size_t>(i)]);
       if (i >= 0) s.state[static_cast<std::size_t>(i)] = ok ? 2 : 3;
-      if (ok && replan && !replan_failed && !stop.load()) {
-        try {
-          s.replan(replan());
-        } catch (const std::exception& e) {
-          replan_failed = true;
-          fmt::print(stderr, "dustagg: warning: study plan not renewed after {}: {}; finishing the tasks planned\n", id, e.what());
-        }
-      }
+      if (ok && !stop.load()) s.renew(replan, id);
     }
     idle.push_back(st.MPI_SOURCE);
     // Hand out whatever is ready; idle workers wait while dependencies are still running.
