@@ -206,11 +206,9 @@ void add_study_command(CLI::App& app) {
     sa.sa_flags = 0;
     sigaction(SIGINT, &sa, nullptr);
     sigaction(SIGTERM, &sa, nullptr);
-    // Rounds: a full grid is planned whole and takes one; a threshold search plans what its results
-    // so far ask for, so each round's results may ask for more (study/search.hpp).
-    // The runner replans a search as its tasks finish (rank 0 of the MPI farm), so one round
-    // normally does it; another follows only if a replan failed.
-    // Only rank 0 plans: the farm's workers run the tasks it sends them by id.
+    // Only rank 0 plans (the farm's workers run the tasks it sends them by id). A full grid is
+    // planned whole; a threshold search is replanned by the runner as its tasks finish, so one
+    // round normally does it, and another follows only where a replan failed.
     std::vector<StudyTask> tasks = rank == 0 ? plan_study(spec, ra->dir) : std::vector<StudyTask>{};
     const Replanner replan = spec.grid_mode == "search" && rank == 0 ? Replanner([&] { return plan_study(spec, ra->dir); }) : Replanner{};
     RunnerReport r;
@@ -222,7 +220,7 @@ void add_study_command(CLI::App& app) {
       r.skipped_after_failure += round.skipped_after_failure;
       r.failed_ids.insert(r.failed_ids.end(), round.failed_ids.begin(), round.failed_ids.end());
       r.interrupted = r.interrupted || round.interrupted;
-      if (ra->mpi) MPI_Barrier(MPI_COMM_WORLD);  // every rank replans from the same finished files
+      if (ra->mpi) MPI_Barrier(MPI_COMM_WORLD);  // rank 0 plans again once every rank's tasks are done
       int more = 0;
       if (rank == 0 && !r.failed && !r.interrupted && round.ran > 0) {
         try {

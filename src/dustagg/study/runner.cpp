@@ -89,10 +89,12 @@ struct Scheduler {
   std::vector<StudyTask> tasks;
   std::vector<int> state;  // 0 waiting, 1 running, 2 done, 3 failed, 4 blocked by a failure
   std::vector<double> priority;  // critical_path_work (study/schedule.hpp)
-  explicit Scheduler(const std::vector<StudyTask>& t) { replace(t, {}); }
+  explicit Scheduler(const std::vector<StudyTask>& t) { replan(t); }
   // A new plan of the same study (ids are stable; it holds every task of the old one): the tasks
   // keep their states, the new ones start waiting unless their outputs exist.
-  void replace(std::vector<StudyTask> t, const std::map<std::string, int>& kept) {
+  void replan(std::vector<StudyTask> t) {
+    std::map<std::string, int> kept;
+    for (std::size_t i = 0; i < tasks.size(); ++i) kept[tasks[i].id] = state[i];
     tasks = std::move(t);
     state.assign(tasks.size(), 0);
     for (std::size_t i = 0; i < tasks.size(); ++i) {
@@ -101,11 +103,6 @@ struct Scheduler {
       else if (task_done(tasks[i])) state[i] = 2;
     }
     priority = critical_path_work(tasks);
-  }
-  void replan(std::vector<StudyTask> t) {
-    std::map<std::string, int> kept;
-    for (std::size_t i = 0; i < tasks.size(); ++i) kept[tasks[i].id] = state[i];
-    replace(std::move(t), kept);
   }
   // After task `after` finished: a threshold search's next cells are known as soon as a column's
   // last sample is in. A plan that cannot be made now (an unreadable result) leaves this one to
@@ -191,7 +188,7 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
   Progress prog(before, opt.progress);
   struct Running {
     std::string id;
-    int team = 0;       // threads granted now (0: its share, never changed)
+    int team = 0;       // threads granted now (its share until something is lent)
     double work = 0;    // its critical path (the remainder of lent threads goes to the most)
   };
   std::map<pid_t, Running> running;
