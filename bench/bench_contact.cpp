@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "dustagg/build/aggregate.hpp"
-#include "dustagg/build/random.hpp"
+#include "dustagg/engine/aggregate.hpp"
+#include "dustagg/engine/random.hpp"
 #include "dustagg/collide/bench_scenario.hpp"
 #include "dustagg/physics/contact_law.hpp"
 #include "dustagg/physics/jkr.hpp"

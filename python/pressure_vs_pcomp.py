@@ -1,14 +1,14 @@
 #!/usr/bin/env python3
-"""Pressure curve of a compression log against Tatsuuma et al. (2023)'s P_comp (PHYSICS.md 6.4).
+"""Pressure curve of a compression log against Tatsuuma et al. (2023)'s P_comp (docs/physics.md 6.4).
 
     python3 python/pressure_vs_pcomp.py PREFIX.csv [--compare OTHER.csv] [--phi 0.2,0.25,...]
 
 Reads the CSV written by `dustagg compress` (standard library only), averages the virial
 pressure over the rows with |phi - phi_k| < half the bin width around each phi_k (the
-instantaneous virial fluctuates; PHYSICS.md 6.4 asks for time averages), and prints a markdown
+instantaneous virial fluctuates; docs/physics.md 6.4 asks for time averages), and prints a markdown
 table: phi, P (Pa), P_comp (Pa), P / P_comp, mean coordination and the Arakawa et al. (2019)
 value 2 + 9.38 phi^1.62. P_comp is the log's own P_comp_Pa column (the program's one definition,
-build/compress.cpp compressive_strength, at each row's phi), averaged over the same rows as P. With --compare, a second log (e.g. the same sample at a third of the
+prepare/compress.cpp compressive_strength, at each row's phi), averaged over the same rows as P. With --compare, a second log (e.g. the same sample at a third of the
 strain rate: the quasi-static check of 6.2) is averaged the same way and the relative
 difference of the pressures is printed.
 """

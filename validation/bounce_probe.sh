@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Looks for bouncing in single collisions of large spheres cut from one real compressed cell
 # (issue 5): each (R, v) pair is one head-on collision of two copies of one sphere, and the table
-# prints the outcome with the phase energetics of PHYSICS.md 8.6 (compression efficiency
+# prints the outcome with the phase energetics of docs/physics.md 8.6 (compression efficiency
 # Delta U_max / K_ini, transition efficiency K_pull,max / Delta U_max, stretching dissipation
 # ratio E_dis,pull / Delta U_max, and K_pull,max / U_bind). A pair bounces only if the energy given
 # back after maximum compression outlasts what the stretching dissipates. Not part of the test

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Prepares the study's real inputs (issue 3; PHYSICS.md 5.1, 6.1-6.6): four BCCA samples of
+# Prepares the study's real inputs (issue 3; docs/physics.md 5.1, 6.1-6.6): four BCCA samples of
 # 16384 monomers, each compressed to phi = 0.4, 0.45 and 0.5 in one pass, and relaxed spheres cut
 # from each cell. Not part of the test suite: the full run takes days on a 2-core machine (see
 # docs/preparation.md for the measured rates and the estimate).
@@ -48,7 +48,7 @@ thr_opt=(); [[ $threads -gt 0 ]] && thr_opt=(--threads "$threads")
 
 now() { date +%s.%N; }
 record() { echo "$1,$2,$3,$4,$5,$(python3 -c "print(f'{$7 - $6:.1f}')")" >>"$timings"; }
-radii_for() {  # the paper's radii (PHYSICS.md 7) or the single --radius
+radii_for() {  # the paper's radii (docs/physics.md 7) or the single --radius
   if [[ $study_radii -eq 0 ]]; then echo "$radius"; return; fi
   case $1 in
     0.4) seq 30 10 120 ;;

@@ -1,5 +1,5 @@
 file(GLOB DUSTAGG_CORE_SOURCES CONFIGURE_DEPENDS
-     physics/*.cpp engine/*.cpp build/*.cpp collide/*.cpp study/*.cpp io/*.cpp tasks/*.cpp)
+     physics/*.cpp engine/*.cpp prepare/*.cpp collide/*.cpp study/*.cpp io/*.cpp tasks/*.cpp)
 add_library(dustagg_core STATIC ${DUSTAGG_CORE_SOURCES})
 # The vector units the build was made for, recorded in every output's "code" block (speed
 # depends on them; results do not).

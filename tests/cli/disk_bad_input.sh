@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `dustagg disk` (PHYSICS.md Section 9, issue 5): bad disk files and bad m_v1 input each give exit
+# `dustagg disk` (docs/physics.md Section 9, issue 5): bad disk files and bad m_v1 input each give exit
 # status 2 and one line on stderr "dustagg: error: FILE: field 'KEY': ..."; the placeholder disk is
 # flagged on stderr and in the JSON; a real run writes its curve CSV.
 # Usage: disk_bad_input.sh <dustagg-binary> <source-dir>

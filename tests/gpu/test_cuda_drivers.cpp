@@ -13,10 +13,10 @@
 #include <unistd.h>
 
 #include "dustagg/backend/make_stepper.hpp"
-#include "dustagg/build/bcca.hpp"
-#include "dustagg/build/compress.hpp"
-#include "dustagg/build/cpe.hpp"
-#include "dustagg/build/relax.hpp"
+#include "dustagg/prepare/bcca.hpp"
+#include "dustagg/prepare/compress.hpp"
+#include "dustagg/prepare/cpe.hpp"
+#include "dustagg/prepare/relax.hpp"
 #include "dustagg/collide/collision_run.hpp"
 #include "../integration/stopping_stepper.hpp"
 

@@ -16,7 +16,7 @@
 #include "../physics/bitwise.hpp"
 #include "../physics/helpers.hpp"
 #include "dustagg/backend/stepper_state.hpp"
-#include "dustagg/build/compress.hpp"
+#include "dustagg/prepare/compress.hpp"
 #include "dustagg/collide/bench_scenario.hpp"
 #include "dustagg/collide/outcome.hpp"
 #include "dustagg/cuda/cuda_stepper.hpp"

@@ -13,7 +13,7 @@
 
 #include <unistd.h>
 
-#include "dustagg/build/cpe.hpp"
+#include "dustagg/prepare/cpe.hpp"
 #include "dustagg/collide/collision_run.hpp"
 #include "dustagg/engine/reference_stepper.hpp"
 #include "../physics/old_checkpoint_writer.hpp"

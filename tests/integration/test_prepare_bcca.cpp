@@ -1,11 +1,11 @@
-// BCCA growth (PHYSICS.md 5.1, oracle 15 of Section 10): tree of touching bonds, one component,
+// BCCA growth (docs/physics.md 5.1, oracle 15 of Section 10): tree of touching bonds, one component,
 // no overlaps, fractal dimension ~2, same seed -> same aggregate; plus regression pins.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numeric>
 
-#include "dustagg/build/bcca.hpp"
+#include "dustagg/prepare/bcca.hpp"
 #include "dustagg/physics/material.hpp"
 
 using namespace dustagg;

@@ -1,16 +1,16 @@
-// The preparation pipeline at CI size (oracles 16 and 17 of PHYSICS.md Section 10): a BCCA of
+// The preparation pipeline at CI size (oracles 16 and 17 of docs/physics.md Section 10): a BCCA of
 // 1024 monomers compressed to phi = 0.5 at the fast rate 1e-4 / t_c, a sphere cut from the
 // tiled cell and relaxed in the fast mode. About a minute on two cores.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "dustagg/build/aggregate_stats.hpp"
-#include "dustagg/build/bcca.hpp"
-#include "dustagg/build/cpe.hpp"
-#include "dustagg/build/compress.hpp"
-#include "dustagg/build/relax.hpp"
-#include "dustagg/build/sphere_cut.hpp"
+#include "dustagg/prepare/aggregate_stats.hpp"
+#include "dustagg/prepare/bcca.hpp"
+#include "dustagg/prepare/cpe.hpp"
+#include "dustagg/prepare/compress.hpp"
+#include "dustagg/prepare/relax.hpp"
+#include "dustagg/prepare/sphere_cut.hpp"
 #include "dustagg/engine/reference_stepper.hpp"
 #include "dustagg/physics/material.hpp"
 
@@ -75,7 +75,7 @@ TEST(PreparePipeline, CompressCutAndRelax) {
   // Relaxation ends with a constant contact count and keeps the mass. The cut releases the
   // cell's confining pressure (~P_comp): the sphere springs back by ~2.3% in R_g at every radius
   // we measured (R = 10, 15, 20 r1; docs/preparation.md) and loses ~13% of its contacts, which is
-  // more than "negligible" (PHYSICS.md 6.6). The bound below pins that measured behaviour.
+  // more than "negligible" (docs/physics.md 6.6). The bound below pins that measured behaviour.
   Aggregate sphere = cut.agg;
   const RelaxReport rep = relax_aggregate(sphere, ContactParams::from(mc), RelaxOptions::fast());
   const AggregateStats after = compute_stats(sphere, r1);

@@ -1,4 +1,4 @@
-// Tiling a periodic cell and cutting a sphere (PHYSICS.md 6.5): contacts across the faces are
+// Tiling a periodic cell and cutting a sphere (docs/physics.md 6.5): contacts across the faces are
 // carried to the right copies (sign of the image shift), their state travels with them, and the
 // count of monomers matches phi (R/r1)^3.
 #include <gtest/gtest.h>
@@ -6,8 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "dustagg/build/aggregate_stats.hpp"
-#include "dustagg/build/sphere_cut.hpp"
+#include "dustagg/prepare/aggregate_stats.hpp"
+#include "dustagg/prepare/sphere_cut.hpp"
 #include "dustagg/physics/jkr.hpp"
 #include "dustagg/physics/material.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Shared set-up for the physics tests: ice coefficients and a small BCCA built by hand (PHYSICS.md
+// Shared set-up for the physics tests: ice coefficients and a small BCCA built by hand (docs/physics.md
 // 5.1; the library has no BCCA builder yet), hierarchical doubling with the ballistic first-contact
 // solver of 5.2.
 #include <omp.h>
@@ -12,10 +12,10 @@
 #include <optional>
 #include <vector>
 
-#include "dustagg/build/aggregate.hpp"
-#include "dustagg/build/first_contact.hpp"
-#include "dustagg/build/random.hpp"
-#include "dustagg/build/compress.hpp"
+#include "dustagg/engine/aggregate.hpp"
+#include "dustagg/prepare/first_contact.hpp"
+#include "dustagg/engine/random.hpp"
+#include "dustagg/prepare/compress.hpp"
 #include "dustagg/collide/two_body.hpp"
 #include "dustagg/engine/system.hpp"
 #include "dustagg/physics/contact_law.hpp"

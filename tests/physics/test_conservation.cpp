@@ -1,4 +1,4 @@
-// PHYSICS.md Section 10 items 11-13: conservation of energy (friction off), of the full energy books
+// docs/physics.md Section 10 items 11-13: conservation of energy (friction off), of the full energy books
 // (friction on, a collision), of linear and of angular momentum.
 #include <gtest/gtest.h>
 

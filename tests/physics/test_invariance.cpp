@@ -1,4 +1,4 @@
-// PHYSICS.md Section 10 item 14: rigid-motion invariance. Rigidly translating, rotating, boosting or
+// docs/physics.md Section 10 item 14: rigid-motion invariance. Rigidly translating, rotating, boosting or
 // spinning a pair (pointers co-rotating, 2.4) leaves delta, |zeta|, |xi|, phi_t and the energies
 // unchanged, to 1e-10 (code units) over 1000 steps.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// PHYSICS.md Section 10 items 5-7: an isolated pair under the engine's velocity Verlet.
+// docs/physics.md Section 10 items 5-7: an isolated pair under the engine's velocity Verlet.
 #include <gtest/gtest.h>
 
 #include <cmath>

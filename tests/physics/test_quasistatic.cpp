@@ -1,4 +1,4 @@
-// PHYSICS.md Section 10 items 8-10: quasi-static rolling, sliding and twisting. Kinematic tests:
+// docs/physics.md Section 10 items 8-10: quasi-static rolling, sliding and twisting. Kinematic tests:
 // positions and body rotations are prescribed increment by increment (partner 2 fixed at the
 // origin), and the contact law is driven directly through evaluate_contact, which applies the
 // inelastic pointer corrections and books the exact dissipation (2.5-2.7, 2.9).

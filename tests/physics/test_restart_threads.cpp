@@ -16,7 +16,7 @@
 #include <string>
 #include <utility>
 
-#include "dustagg/build/compress.hpp"
+#include "dustagg/prepare/compress.hpp"
 #include "dustagg/collide/two_body.hpp"
 #include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"

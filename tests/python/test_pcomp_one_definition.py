@@ -1,4 +1,4 @@
-"""P_comp (Tatsuuma et al. 2023, PHYSICS.md 6.4) has one definition, build/compress.cpp
+"""P_comp (Tatsuuma et al. 2023, docs/physics.md 6.4) has one definition, prepare/compress.cpp
 compressive_strength, which `dustagg compress` writes into each log row (P_comp_Pa). The Python
 that shows P_comp (python/pressure_vs_pcomp.py's table, python/report.py's pressure figure) reads
 that column and computes nothing: here the column holds values that follow no law, so a script

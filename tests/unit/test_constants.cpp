@@ -1,4 +1,4 @@
-// PHYSICS.md Section 10 item 1: every entry of the Section 1.2 table (SI and code units), rel 1e-6.
+// docs/physics.md Section 10 item 1: every entry of the Section 1.2 table (SI and code units), rel 1e-6.
 //
 // The table prints most values to six significant digits, a few to fewer (e.g. k_n = 55.42 N/m,
 // F_roll = 0.0320 F_c). A printed value cannot be matched closer than half a unit of its last digit,

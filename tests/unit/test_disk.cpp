@@ -1,4 +1,4 @@
-// PHYSICS.md Section 10 item 20 (Ormel & Cuzzi 2007 equal-size limits, Brownian motion, the
+// docs/physics.md Section 10 item 20 (Ormel & Cuzzi 2007 equal-size limits, Brownian motion, the
 // placeholder disk's cut-off) and the rest of Section 9: gas, maximum size, disk files.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// PHYSICS.md Section 10 item 3: normal elastic energy in the paper's zero point (2.3), and
+// docs/physics.md Section 10 item 3: normal elastic energy in the paper's zero point (2.3), and
 // dU_n/ddelta = F_n. Code units.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// PHYSICS.md Section 10 item 4 (and 2.8): forces and torques of the contact law are exact gradients
+// docs/physics.md Section 10 item 4 (and 2.8): forces and torques of the contact law are exact gradients
 // of U = U_n + U_s + U_r + U_t, and the pair exerts no net torque.
 //
 // The torque on particle i is -dU/dtheta_i, theta_i a small rotation of particle i: it turns the
@@ -8,7 +8,7 @@
 // so evaluate_contact returns the bare elastic loads of the given state.
 #include <gtest/gtest.h>
 
-#include "dustagg/build/random.hpp"
+#include "dustagg/engine/random.hpp"
 #include "dustagg/physics/contact_law.hpp"
 
 namespace {

@@ -1,4 +1,4 @@
-// PHYSICS.md Section 10 item 2 (JKR inversion) and the special-point table of Section 2.1.
+// docs/physics.md Section 10 item 2 (JKR inversion) and the special-point table of Section 2.1.
 // Code units: F_c = delta_c = 1.
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "dustagg/build/random.hpp"
+#include "dustagg/engine/random.hpp"
 #include "dustagg/study/logistic.hpp"
 #include "dustagg/study/sensitivity.hpp"
 

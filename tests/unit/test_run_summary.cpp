@@ -1,4 +1,4 @@
-// The phase summary of a collision (PHYSICS.md 8.6) on a synthetic series: contact at t = 1,
+// The phase summary of a collision (docs/physics.md 8.6) on a synthetic series: contact at t = 1,
 // maximum compression at t = 2, maximum pull-back K at t = 3, return at t = 4, end at t = 5, with
 // energies chosen so that every ratio and fraction has a value worked out by hand.
 #include <gtest/gtest.h>

@@ -61,7 +61,7 @@ TEST(StageRequests, TheTinyStudysRequestsAndTheirCommandLines) {
   EXPECT_EQ(request_args(co), (Args{"collide", d + "/prep/sphere_phi0.5_R5_s1.agg", "--velocity", "12", "--seed",
                                     std::to_string(co.cfg.seed), "--dt", "0.1", "--end-coefficient", "200", "--early-end",
                                     "on", "-q", "-o", d + "/runs/phi0.5_R5_s1_v12.000"}));
-  // All velocities of a sphere share its orientation seed (PHYSICS.md 7); spheres do not.
+  // All velocities of a sphere share its orientation seed (docs/physics.md 7); spheres do not.
   EXPECT_EQ(std::get<CollideRequest>(task(tasks, "collide_phi0.5_R5_s1_v2.000").request).cfg.seed, co.cfg.seed);
   EXPECT_NE(std::get<CollideRequest>(task(tasks, "collide_phi0.5_R5_s2_v12.000").request).cfg.seed, co.cfg.seed);
 }

@@ -1,4 +1,4 @@
-// PHYSICS.md Section 10 item 19: the threshold and fit analyses (8.2-8.4) on synthetic data, and
+// docs/physics.md Section 10 item 19: the threshold and fit analyses (8.2-8.4) on synthetic data, and
 // the bootstrap's determinism.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "dustagg/build/random.hpp"
+#include "dustagg/engine/random.hpp"
 #include "dustagg/study/thresholds.hpp"
 
 namespace {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# PHYSICS.md 3.2: the time-step convergence check, at a reduced size this machine affords
+# docs/physics.md 3.2: the time-step convergence check, at a reduced size this machine affords
 # (phi = 0.4, R = 10 r1 from a 1024-monomer BCCA; the spec's case is R = 50 r1): dt = 0.1 and
 # 0.05 t_c at 10 and 20 m/s must agree in f_gro within 0.05 and in channel energies within 5%.
 set -euo pipefail

@@ -1,9 +1,9 @@
-// `dustagg bcca`: grow a ballistic cluster-cluster aggregate (PHYSICS.md 5.1) and write it.
+// `dustagg bcca`: grow a ballistic cluster-cluster aggregate (docs/physics.md 5.1) and write it.
 #include <fmt/core.h>
 
 #include <memory>
 
-#include "dustagg/build/bcca.hpp"
+#include "dustagg/prepare/bcca.hpp"
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
 #include "dustagg/io/input_error.hpp"

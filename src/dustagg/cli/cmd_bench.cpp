@@ -339,7 +339,7 @@ void add_bench_command(CLI::App& app) {
   cmd->add_option("--monomers", a->monomers, "monomers per aggregate (the collision has twice as many)")->capture_default_str();
   cmd->add_flag("--json", a->json, "print the result as JSON");
   cmd->add_flag("--no-sort", a->no_sort,
-                "keep the builders' monomer order (collisions sort each body, build/aggregate.hpp; this measures what that buys)");
+                "keep the builders' monomer order (collisions sort each body, engine/aggregate.hpp; this measures what that buys)");
   cmd->add_flag("--sizes", a->sizes, "scaling table: steps/s, particle-steps/s and peak memory per size (--size-list)");
   cmd->add_option("--size-list", a->size_list, "total monomer counts for --sizes, comma separated")->capture_default_str();
   cmd->add_option("--write-positions", a->positions,

@@ -1,4 +1,4 @@
-// `dustagg compress`: squeeze an aggregate by its own periodic images (PHYSICS.md 6); the work is
+// `dustagg compress`: squeeze an aggregate by its own periodic images (docs/physics.md 6); the work is
 // the compress stage (tasks/compress_stage.cpp).
 #include <fmt/core.h>
 
@@ -20,7 +20,7 @@ void add_compress_command(CLI::App& app) {
   cmd->add_option("input", a->req.input, "aggregate (.agg) to compress (the same command after an interruption resumes), or a cell to continue")->required();
   cmd->add_option("--phi", a->req.targets, "target filling factors, comma separated (e.g. 0.4,0.45,0.5)")->required()->delimiter(',');
   cmd->add_option("--strain-rate", a->req.strain_rate, "C_v in 1/t_c; see docs/preparation.md")->capture_default_str();
-  cmd->add_option("--damping", a->req.damping, "k_n of the relaxation damping (PHYSICS.md 4)")->capture_default_str();
+  cmd->add_option("--damping", a->req.damping, "k_n of the relaxation damping (docs/physics.md 4)")->capture_default_str();
   cmd->add_option("--dt", a->req.dt, "time step, t_c")->capture_default_str();
   cmd->add_option("--log-every", a->req.log_every, "t_c between CSV rows")->capture_default_str();
   cmd->add_option("--hold", a->req.hold, "t_c held at fixed L at each target before writing it")->capture_default_str();

@@ -1,9 +1,9 @@
-// `dustagg cpe`: closest-packing-and-particle-extraction sphere (PHYSICS.md 5.3), relaxed (6.6).
+// `dustagg cpe`: closest-packing-and-particle-extraction sphere (docs/physics.md 5.3), relaxed (6.6).
 #include <fmt/core.h>
 
 #include <memory>
 
-#include "dustagg/build/cpe.hpp"
+#include "dustagg/prepare/cpe.hpp"
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
 #include "dustagg/cli/prepare_common.hpp"

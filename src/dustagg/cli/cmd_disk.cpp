@@ -1,4 +1,4 @@
-// `dustagg disk`: the disk application of PHYSICS.md Section 9. Collision velocity of equal-sized
+// `dustagg disk`: the disk application of docs/physics.md Section 9. Collision velocity of equal-sized
 // aggregates (Brownian + Ormel & Cuzzi 2007) against the bouncing threshold v_bounce = (m/m_v1)^-3/4
 // m/s, and the largest size that still sticks, per filling factor. See docs/disk.md.
 #include <fmt/core.h>
@@ -32,7 +32,7 @@ constexpr double kCmPerM = 100.0;
 constexpr double kCmPerAu = 1.495978707e13;
 constexpr double kReferencePhi = 0.4;  // A18: the paper's single dashed v_imp curve
 constexpr const char* kPlaceholderWarning =
-    "the disk parameters are PLACEHOLDERS (PHYSICS.md 9.3, A17), not the Ueda et al. 2024 IM Lup model; "
+    "the disk parameters are PLACEHOLDERS (docs/physics.md 9.3, A17), not the Ueda et al. 2024 IM Lup model; "
     "R_max values are illustrative only";
 
 struct Args {
@@ -212,7 +212,7 @@ void print_table(const DiskParams& d, const GasState& g, const std::vector<PhiRe
                r_max_text(r.main, r.have_m_v1), v_text(r.main, r.have_m_v1), "", std::string(other).size() + 9,
                r.alt.R_cut_cm * kUmPerCm, r_max_text(r.alt, r.have_m_v1), v_text(r.alt, r.have_m_v1));
   }
-  fmt::print("velocities in m/s; R_max: smallest R with v_imp >= v_bounce (PHYSICS.md 9.4)\n");
+  fmt::print("velocities in m/s; R_max: smallest R with v_imp >= v_bounce (docs/physics.md 9.4)\n");
 }
 
 json result_json(const PhiResult& r, const char* cutoff, const char* alt_cutoff) {
@@ -264,8 +264,8 @@ void run_disk(const Args& a) {
 
   json out = {{"placeholder_disk", d.placeholder}, {"disk", disk_json(d, g, a.disk_file)},
               {"material", {{"name", mat.name}, {"rho1_g_cm3", rho1_g_cm3}}},
-              {"bounce_law", "v_bounce = (m / m_v1)^(-3/4) m/s, m = (4 pi/3) R^3 phi rho1 (PHYSICS.md 8.3, 9.1)"},
-              {"v_imp", "sqrt(dv_BM^2 + dv_t^2), equal sizes, Ormel & Cuzzi 2007 (PHYSICS.md 9.2)"},
+              {"bounce_law", "v_bounce = (m / m_v1)^(-3/4) m/s, m = (4 pi/3) R^3 phi rho1 (docs/physics.md 8.3, 9.1)"},
+              {"v_imp", "sqrt(dv_BM^2 + dv_t^2), equal sizes, Ormel & Cuzzi 2007 (docs/physics.md 9.2)"},
               {"results", json::array()}};
   if (d.placeholder) out["warning"] = kPlaceholderWarning;
   if (law.ok()) out["m_v1_phi_fit"] = {{"k", law.k}, {"k_err", law.k_err}, {"c_log10_g", law.c_log10_kg + 3}, {"n", law.n}};
@@ -281,7 +281,7 @@ void run_disk(const Args& a) {
 
 void add_disk_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("disk", "maximum aggregate size in a disk: v_imp (Brownian + Ormel & Cuzzi 2007) "
-                                         "against the bouncing threshold (PHYSICS.md 9)");
+                                         "against the bouncing threshold (docs/physics.md 9)");
   auto a = std::make_shared<Args>();
   cmd->add_option("--disk", a->disk_file, "disk parameters (TOML, see docs/disk.md); default: the IM Lup placeholder");
   auto* mv = cmd->add_option("--m-v1", a->m_v1, "PHI=MASS_G: m_v1 in grams for a filling factor (repeatable)")

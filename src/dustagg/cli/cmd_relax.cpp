@@ -1,4 +1,4 @@
-// `dustagg relax`: damped relaxation of an open aggregate (PHYSICS.md 6.6), e.g. to re-relax a
+// `dustagg relax`: damped relaxation of an open aggregate (docs/physics.md 6.6), e.g. to re-relax a
 // sphere with other stop criteria.
 #include <fmt/core.h>
 

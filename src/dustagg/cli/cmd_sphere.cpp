@@ -1,11 +1,11 @@
-// `dustagg sphere`: tile a compressed cell, cut a sphere (PHYSICS.md 6.5) and relax it (6.6); the
+// `dustagg sphere`: tile a compressed cell, cut a sphere (docs/physics.md 6.5) and relax it (6.6); the
 // work is the sphere stage (tasks/sphere_stage.cpp).
 #include <fmt/core.h>
 
 #include <cstdlib>
 #include <memory>
 
-#include "dustagg/build/sphere_cut.hpp"
+#include "dustagg/prepare/sphere_cut.hpp"
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
 #include "dustagg/cli/device_option.hpp"

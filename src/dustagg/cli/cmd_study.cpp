@@ -13,7 +13,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "dustagg/build/sphere_cut.hpp"
+#include "dustagg/prepare/sphere_cut.hpp"
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/common.hpp"
 #include "dustagg/cli/device_option.hpp"

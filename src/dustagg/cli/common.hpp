@@ -20,7 +20,7 @@ struct MaterialChoice {
 void require_finite(double x, const std::string& option);
 void require_positive(double x, const std::string& option);
 // A time step in t_c: positive and in [1e-6, 1], so that a mistyped value neither runs for ever
-// nor steps past the contact oscillation (PHYSICS.md 3.1).
+// nor steps past the contact oscillation (docs/physics.md 3.1).
 void require_time_step(double dt, const std::string& option);
 void set_threads(int threads);
 // Turns SIGINT and SIGTERM into a request to stop: long runs poll it, write a checkpoint and exit

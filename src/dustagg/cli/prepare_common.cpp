@@ -12,8 +12,8 @@ void RelaxArgs::add_to(CLI::App& cmd) {
   cmd.add_option("--relax-stable", choice.stable, "t_c the contact count must stay constant (default 1e4)");
   cmd.add_option("--relax-min", choice.min, "minimum relaxation time, t_c (default 5e3)");
   cmd.add_option("--relax-max", choice.max, "maximum relaxation time, t_c (default 2e5)");
-  cmd.add_option("--relax-ke", choice.ke, "kinetic energy per monomer at rest, F_c delta_c (default 1e-3; PHYSICS.md A19 suggests 1e-6)");
-  cmd.add_option("--relax-damping", choice.damping, "k_n of the relaxation damping (default 0.01; PHYSICS.md 4, A3)");
+  cmd.add_option("--relax-ke", choice.ke, "kinetic energy per monomer at rest, F_c delta_c (default 1e-3; docs/physics.md A19 suggests 1e-6)");
+  cmd.add_option("--relax-damping", choice.damping, "k_n of the relaxation damping (default 0.01; docs/physics.md 4, A3)");
 }
 
 nlohmann::json stats_json(const AggregateStats& s, const MaterialConstants& c) {

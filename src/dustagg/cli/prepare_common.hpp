@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dustagg/build/aggregate_stats.hpp"
-#include "dustagg/build/relax.hpp"
+#include "dustagg/prepare/aggregate_stats.hpp"
+#include "dustagg/prepare/relax.hpp"
 #include "dustagg/io/aggregate_file.hpp"
 #include "dustagg/io/progress_line.hpp"
 #include "dustagg/tasks/relax_run.hpp"
@@ -16,7 +16,7 @@
 
 namespace dustagg::cli {
 
-// --relax-* options of PHYSICS.md 6.6 (A19) and --relax-fast for tests.
+// --relax-* options of docs/physics.md 6.6 (A19) and --relax-fast for tests.
 struct RelaxArgs {
   RelaxChoice choice;
   void add_to(CLI::App& cmd);

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "dustagg/build/cpe.hpp"
-#include "dustagg/build/random.hpp"
+#include "dustagg/prepare/cpe.hpp"
+#include "dustagg/engine/random.hpp"
 #include "dustagg/collide/two_body.hpp"
 
 namespace dustagg {

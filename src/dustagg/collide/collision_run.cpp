@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "dustagg/build/random.hpp"
+#include "dustagg/engine/random.hpp"
 #include "dustagg/collide/energetics.hpp"
 #include "dustagg/collide/outcome.hpp"
 #include "dustagg/collide/phases.hpp"
@@ -84,7 +84,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
 
 RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, const std::string& dir,
                         const CollisionCallbacks& cb) {
-  // The settle rules read the approach along the impact axis (delta_agg and K_agg of PHYSICS.md
+  // The settle rules read the approach along the impact axis (delta_agg and K_agg of docs/physics.md
   // 8.6), which an offset pair's rotation drives as well as its neck: in the offset shadow runs a
   // stick called at 0.13 t_end bounced at 0.76 (docs/collisions.md, "Offset impacts").
   if (cfg.early_end == EarlyEnd::On && cfg.impact_parameter_r1 != 0)
@@ -121,7 +121,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   if (resumed) {
     if (cb.resumed) cb.resumed(ckpt, progress_of(state, state.step_count(), std::chrono::steady_clock::now()));
   } else {
-    // Independent random orientations of the two bodies (PHYSICS.md 7, A8), from the run seed.
+    // Independent random orientations of the two bodies (docs/physics.md 7, A8), from the run seed.
     Rng rng(cfg.seed);
     Aggregate a = in.a.agg, b = in.b.agg;
     rotate_rigidly(a, random_rotation(rng));
@@ -135,7 +135,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     Aggregate both = place_two_bodies(std::move(a), std::move(b), tb, mc.r1);
     for (auto& w : both.particles.omega) w = {};
     ContactParams params = ContactParams::from(mc);
-    params.damping = 0;  // no damping in collisions (PHYSICS.md 4)
+    params.damping = 0;  // no damping in collisions (docs/physics.md 4)
     state = make_system(std::move(both), params, cfg.dt);
     st.t_end = cfg.end_coefficient * (R_agg / mc.r1) / cfg.v_imp_m_s;
     st.t_footnote = st.t_end / cfg.footnote_factor;

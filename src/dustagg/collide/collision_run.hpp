@@ -1,9 +1,9 @@
 #pragma once
-// One collision of two aggregates, end to end (PHYSICS.md 7, 8.1, 8.5, 8.6): placement, the run to
+// One collision of two aggregates, end to end (docs/physics.md 7, 8.1, 8.5, 8.6): placement, the run to
 // t_end with energetics sampled along the way, phase detection, per-monomer dissipation maps,
 // outcome, and every output in the run directory, written atomically. Checkpoints periodically
 // and when asked to stop, and resumes bit for bit. The caller steers and watches it through
-// callbacks, as the compression's (build/compress.hpp).
+// callbacks, as the compression's (prepare/compress.hpp).
 #include <atomic>
 #include <cstdint>
 #include <functional>

@@ -1,5 +1,5 @@
 #pragma once
-// Collision energetics of PHYSICS.md 8.6 at one instant: body COMs, delta_agg, K_agg, normal
+// Collision energetics of docs/physics.md 8.6 at one instant: body COMs, delta_agg, K_agg, normal
 // elastic energy, dissipation per channel, inter-body contacts. Code units.
 #include <cstdint>
 

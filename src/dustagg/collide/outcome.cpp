@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <map>
 
-#include "dustagg/build/aggregate.hpp"
+#include "dustagg/engine/aggregate.hpp"
 
 namespace dustagg {
 

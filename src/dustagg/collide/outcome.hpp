@@ -1,5 +1,5 @@
 #pragma once
-// Outcome of a collision (PHYSICS.md 8.1, A28): clusters by union-find over the current contacts,
+// Outcome of a collision (docs/physics.md 8.1, A28): clusters by union-find over the current contacts,
 // growth efficiency, and the mass distribution of all fragments.
 #include <cstdint>
 #include <string>

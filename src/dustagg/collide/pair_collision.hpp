@@ -1,5 +1,5 @@
 #pragma once
-// The two-monomer experiment (PHYSICS.md 10 item 7): two monomers approach at a given relative
+// The two-monomer experiment (docs/physics.md 10 item 7): two monomers approach at a given relative
 // speed, optionally off-centre; did they stick, and how fast do they leave?
 #include "dustagg/engine/system.hpp"
 #include "dustagg/physics/material.hpp"

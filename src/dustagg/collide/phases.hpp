@@ -1,5 +1,5 @@
 #pragma once
-// Phase boundaries of a collision (PHYSICS.md 8.6, A11), found online from successive samples so
+// Phase boundaries of a collision (docs/physics.md 8.6, A11), found online from successive samples so
 // that the same logic can take per-monomer snapshots at the boundaries during the run:
 //   contact  first sample with contacts between the bodies
 //   mc       maximum delta_agg after contact (end of compression)

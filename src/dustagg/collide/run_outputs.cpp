@@ -56,7 +56,7 @@ void write_timeseries(const std::string& path, const RunState& st, const Materia
 }
 
 // monomer_dissipation.csv: each monomer's initial position and its dissipation per channel in the
-// compression and the stretching phase (PHYSICS.md 8.6).
+// compression and the stretching phase (docs/physics.md 8.6).
 void write_monomer_dissipation(const std::string& path, const RunState& st, const Particles& p,
                                const std::vector<ChannelEnergy>& final_dis, const MaterialConstants& mc) {
   std::ostringstream o;

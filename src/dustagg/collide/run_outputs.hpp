@@ -28,7 +28,7 @@ void add_phase_arrays(std::vector<ScalarArray>& out, const std::string& phase, c
 void write_timeseries(const std::string& path, const RunState& st, const MaterialConstants& c);
 
 // monomer_dissipation.csv: each monomer's initial position and its dissipation per channel in the
-// compression and the stretching phase (PHYSICS.md 8.6).
+// compression and the stretching phase (docs/physics.md 8.6).
 void write_monomer_dissipation(const std::string& path, const RunState& st, const Particles& p,
                                const std::vector<ChannelEnergy>& final_dis, const MaterialConstants& mc);
 

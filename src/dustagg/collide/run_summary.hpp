@@ -1,6 +1,6 @@
 #pragma once
 // The energetics series a collision records (one row per sample, code units) and what
-// summary.json derives from it: the phase times, the three ratios of PHYSICS.md 8.6 and the
+// summary.json derives from it: the phase times, the three ratios of docs/physics.md 8.6 and the
 // dissipated fractions of K_ini per phase and channel. Pure: tested on synthetic series
 // (tests/unit/test_run_summary.cpp).
 #include <array>

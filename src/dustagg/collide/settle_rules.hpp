@@ -28,8 +28,8 @@ namespace dustagg {
 struct SettleSample {
   double t = 0;
   double ddelta = 0;  // d(delta_agg)/dt: > 0 approaching, < 0 receding
-  double f_gro = 0;   // growth efficiency of the largest cluster now (PHYSICS.md 8.1)
-  double K_agg = 0;   // kinetic energy of the bodies' relative motion (PHYSICS.md 8.6)
+  double f_gro = 0;   // growth efficiency of the largest cluster now (docs/physics.md 8.1)
+  double K_agg = 0;   // kinetic energy of the bodies' relative motion (docs/physics.md 8.6)
   double U_bind = 0;  // contacts between the bodies x E_break (0: bound_joined never fires)
   int64_t contacts_between = 0;
 };

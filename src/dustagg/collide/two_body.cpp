@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "dustagg/build/first_contact.hpp"
+#include "dustagg/prepare/first_contact.hpp"
 
 namespace dustagg {
 

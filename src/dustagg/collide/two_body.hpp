@@ -1,7 +1,7 @@
 #pragma once
-// Places two aggregates for a head-on (or offset) collision along x (PHYSICS.md 7): body 1 at
+// Places two aggregates for a head-on (or offset) collision along x (docs/physics.md 7): body 1 at
 // x < 0 moving +v/2, body 2 at x > 0 moving -v/2, surfaces g0 apart along the approach line.
-#include "dustagg/build/aggregate.hpp"
+#include "dustagg/engine/aggregate.hpp"
 
 namespace dustagg {
 

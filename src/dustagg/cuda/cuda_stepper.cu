@@ -137,7 +137,7 @@ __global__ void evaluate_contacts(int live, const Pair* pair, ContactState* stat
   const ContactGeometry g = contact_geometry(r12, p.r1);
   ChannelEnergy dis = dissipated[c];
   if (g.d > sc.break_d) {
-    dis += contact_energy(p, st, g);  // stored energy at breaking (PHYSICS.md A10)
+    dis += contact_energy(p, st, g);  // stored energy at breaking (docs/physics.md A10)
     broken[c] = 1;
   } else {
     ContactKinematics k;

@@ -1,5 +1,5 @@
 #pragma once
-// The CUDA backend (backend "cuda"): the step of PHYSICS.md 3.1 on one GPU, written to give the
+// The CUDA backend (backend "cuda"): the step of docs/physics.md 3.1 on one GPU, written to give the
 // reference stepper's bits (engine/reference_stepper.cpp is its specification): the same
 // operations in the same order per particle and per contact, through the same contact law
 // (ContactLaw::full, physics/ compiled for the device), loads summed per particle in ascending

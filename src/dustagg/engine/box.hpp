@@ -1,6 +1,6 @@
 #pragma once
 // Simulation box: open, or a cubic periodic cell [0, L)^3 whose side may change with time
-// (moving periodic boundaries of Kataoka et al. 2013, PHYSICS.md 6.1-6.3). DUSTAGG_HD: the CUDA
+// (moving periodic boundaries of Kataoka et al. 2013, docs/physics.md 6.1-6.3). DUSTAGG_HD: the CUDA
 // backend's kernels call these very functions (physics/host_device.hpp).
 #include <array>
 #include <cmath>

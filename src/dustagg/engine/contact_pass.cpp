@@ -96,7 +96,7 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
   const double spin_m = dt_ / p.I1;
   const Vec3* vh = particles_.v.data();
   const uint8_t* border = border_.data();
-  // The rotation vectors dt w + (dt^2 / 2 I1) M of PHYSICS.md 2.4, as the predictor formed them;
+  // The rotation vectors dt w + (dt^2 / 2 I1) M of docs/physics.md 2.4, as the predictor formed them;
   // none in the initial contact phase (dt_twist = 0), which leaves the pointers where they are.
   const bool rotate = dt_twist != 0;
   const double rot_dt = dt_, rot_m = 0.5 * rot_dt * rot_dt * (1.0 / p.I1);
@@ -200,7 +200,7 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
           st.phi = blk.phi[b];
           const ContactGeometry g{blk.nc.get(b), d, two_r1 - d};
           if (d > break_d) {
-            // Energies stored at the moment of breaking go to their own channels (PHYSICS.md 2.9, A10).
+            // Energies stored at the moment of breaking go to their own channels (docs/physics.md 2.9, A10).
             dis[c] += contact_energy(p, st, g);
             scratch.broken.push_back(static_cast<uint32_t>(c));
             blk.slow[b] = -1;

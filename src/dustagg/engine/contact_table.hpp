@@ -1,5 +1,5 @@
 #pragma once
-// The contact table: every live contact with its full history (PHYSICS.md 2.4-2.7), its periodic
+// The contact table: every live contact with its full history (docs/physics.md 2.4-2.7), its periodic
 // image shift and its own cumulative dissipation. Stored per quantity, indexed by contact, in
 // arrays the engine can place on its threads (first_touch.hpp).
 #include <algorithm>

@@ -63,7 +63,7 @@ void System::apply_events(double dt_twist, int nparts) {
     ChannelEnergy dis;
     const ContactLoad load = evaluate_new(cand, dt_twist, s, dis);
     // A contact made inside a step starts at delta > 0; what the potential skipped is E_create
-    // (PHYSICS.md 2.9, A31), booked as dissipation only if asked (see ContactParams).
+    // (docs/physics.md 2.9, A31), booked as dissipation only if asked (see ContactParams).
     const double u0 = jkr::energy(2 * params_.r1 - norm(cand.r12));
     created_ -= u0;
     if (params_.creation_books_potential) {

@@ -5,7 +5,7 @@
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC optimize("no-tree-slp-vectorize")
 #endif
-// The velocity-Verlet predictor and corrector (PHYSICS.md 3.1 steps 1 and 4) over the particles.
+// The velocity-Verlet predictor and corrector (docs/physics.md 3.1 steps 1 and 4) over the particles.
 #include "dustagg/engine/system.hpp"
 
 #include <algorithm>
@@ -67,7 +67,7 @@ template <bool kCorrectFirst, bool kPeriodic>
 }
 }  // namespace
 
-// Velocity-Verlet predictor (PHYSICS.md 3.1 step 1), the periodic wrap, the largest displacement
+// Velocity-Verlet predictor (docs/physics.md 3.1 step 1), the periodic wrap, the largest displacement
 // since the last neighbour-list build, and the border flags, in one pass over the particles.
 // kCorrectFirst: the previous step's corrector (see correct()) runs on each particle just before,
 // in the same pass, which reads and writes each particle's state once instead of twice. Per
@@ -124,7 +124,7 @@ void System::predict(int nparts) {
 template void System::predict<false>(int);
 template void System::predict<true>(int);
 
-// Velocity-Verlet corrector (PHYSICS.md 3.1 step 4) with the forces summed during the contact
+// Velocity-Verlet corrector (docs/physics.md 3.1 step 4) with the forces summed during the contact
 // phase (correct_coordinate). M^{n+1} becomes the torque by swapping the two torque arrays rather
 // than by a copy (one stream less); M^n, in torque_new_ afterwards, is read once more and then
 // cleared by the next predict().

@@ -68,7 +68,7 @@ template <std::size_t kBlock, class IndexI, class IndexJ>
 
 // Per contact of the block, from the spins w and torques m (at t_n) of its particles i and j:
 //   d_old  = w_i - w_j                                 the spins' difference,
-//   d_pred = (w_i + s m_i) - (w_j + s m_j)             the predicted spins' (PHYSICS.md 2.7),
+//   d_pred = (w_i + s m_i) - (w_j + s m_j)             the predicted spins' (docs/physics.md 2.7),
 //   th_i   = dt w_i + h m_i,  th_j = dt w_j + h m_j    this step's rotation vectors (2.4),
 // each a lane triple (x, y, z). Formed per contact end rather than stored per particle: the
 // predictor then streams two arrays fewer, and these loads are shared.

@@ -1,6 +1,6 @@
 #pragma once
 // What is measured of any stepper's state (the CPU engine, the reference stepper, a GPU
-// backend's state on the host): the energy books of PHYSICS.md 2.9, each monomer's dissipation, a
+// backend's state on the host): the energy books of docs/physics.md 2.9, each monomer's dissipation, a
 // contact's current load, the virial pressure. Drivers measure every backend through these, so a
 // run's measurements do not depend on where its steps ran.
 #include <vector>
@@ -30,7 +30,7 @@ std::vector<ChannelEnergy> monomer_dissipation(const Stepper& s);
 // with the current velocities).
 ContactLoad current_load(const Stepper& s, std::size_t c);
 
-// Virial pressure (PHYSICS.md 6.4) of a periodic cell (0 for an open box); code units
+// Virial pressure (docs/physics.md 6.4) of a periodic cell (0 for an open box); code units
 // F_c / delta_c^2.
 double virial_pressure(const Stepper& s);
 

@@ -105,7 +105,7 @@ void ReferenceStepper::step() {
     }
 
   // 2. The contacts that existed at t_n: rotate both pointers by their particles' step rotations
-  // (PHYSICS.md 2.4), break the over-stretched ones, the others through the full law.
+  // (docs/physics.md 2.4), break the over-stretched ones, the others through the full law.
   const std::set<std::pair<int32_t, int32_t>> bonded = [&] {
     std::set<std::pair<int32_t, int32_t>> s;
     for (const auto& pr : contacts_.pair) s.insert(pair_order_key(pr));
@@ -123,7 +123,7 @@ void ReferenceStepper::step() {
     const Vec3 r12 = box_.minimum_image(x[i], x[j], contacts_.shift[c]);
     const ContactGeometry g = contact_geometry(r12, p.r1);
     if (g.d > break_d) {
-      contacts_.dissipated[c] += contact_energy(p, st, g);  // stored energy at breaking (PHYSICS.md A10)
+      contacts_.dissipated[c] += contact_energy(p, st, g);  // stored energy at breaking (docs/physics.md A10)
       broken.push_back(static_cast<uint32_t>(c));
       constexpr double nan = std::numeric_limits<double>::quiet_NaN();
       loads[c] = {{nan, nan, nan}, {nan, nan, nan}, {nan, nan, nan}};
@@ -166,7 +166,7 @@ void ReferenceStepper::step() {
     k.v_rel_half = box_.relative_velocity(v[t.i], v[t.j], t.s);
     const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
     const ContactLoad l = ContactLaw::full<true>(p, g, 1.0 / g.d, fn, k, dt, s, dis);
-    // What the potential skipped by a contact made at delta > 0 (PHYSICS.md 2.9, A31).
+    // What the potential skipped by a contact made at delta > 0 (docs/physics.md 2.9, A31).
     const double u0 = jkr::energy(2 * p.r1 - norm(t.r12));
     created_ -= u0;
     if (p.creation_books_potential) {

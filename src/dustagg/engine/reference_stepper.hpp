@@ -1,5 +1,5 @@
 #pragma once
-// The reference stepper: the step of PHYSICS.md 3.1 written plainly, serial and scalar, for the
+// The reference stepper: the step of docs/physics.md 3.1 written plainly, serial and scalar, for the
 // tests to check every other backend against. Each contact goes through the full path of the
 // contact law (ContactLaw::full); new contacts are found by a cell search over all particles at
 // every step (no skins, no near list, no travel bounds); loads are summed per particle in contact

@@ -2,7 +2,7 @@
 // The backend seam: what every stepper (the CPU engine, the reference stepper, a GPU backend) does
 // and shows. A stepper owns a state (particles with the forces at the current time level, the
 // contact table with its history and books, the box, the clock, the books of broken contacts) and
-// advances it by whole steps of PHYSICS.md 3.1. Every stepper is checked in the tests against
+// advances it by whole steps of docs/physics.md 3.1. Every stepper is checked in the tests against
 // the reference stepper (engine/reference_stepper.hpp): the same state in, the same bits out.
 #include <cstdint>
 #include <functional>
@@ -55,7 +55,7 @@ class Stepper {
   virtual double time() const = 0;
   virtual int64_t step_count() const = 0;
   // Books of contacts already broken, the creation diagnostic E_create, and each monomer's share of
-  // both (PHYSICS.md 2.9).
+  // both (docs/physics.md 2.9).
   virtual const ChannelEnergy& broken_books() const = 0;
   virtual double created_energy() const = 0;
   virtual const std::vector<ChannelEnergy>& particle_books() const = 0;

@@ -1,5 +1,5 @@
 #pragma once
-// The simulation: particles, contacts, box, and the velocity-Verlet step of PHYSICS.md 3.1 with
+// The simulation: particles, contacts, box, and the velocity-Verlet step of docs/physics.md 3.1 with
 // contact breaking/creation and the contact law of Section 2. Knows nothing of files or the CLI.
 #include <cstdint>
 #include <vector>
@@ -18,7 +18,7 @@
 
 namespace dustagg {
 
-// The CPU engine (backend "cpu"): the step of PHYSICS.md 3.1 on a team of OpenMP threads,
+// The CPU engine (backend "cpu"): the step of docs/physics.md 3.1 on a team of OpenMP threads,
 // vectorised over blocks of contacts; bit for bit the reference stepper's results for any team.
 class System final : public Stepper {
  public:
@@ -72,13 +72,13 @@ class System final : public Stepper {
   const ChannelEnergy& broken_books() const override { return broken_dissipated_; }
   double created_energy() const override { return created_; }
   // Per-monomer share (half each) of the books of broken contacts and of contact creation; with
-  // the live contacts' books this gives each monomer's cumulative dissipation (PHYSICS.md 2.9).
+  // the live contacts' books this gives each monomer's cumulative dissipation (docs/physics.md 2.9).
   const std::vector<ChannelEnergy>& particle_books() const override { return particle_books_; }
   std::vector<ChannelEnergy>& particle_books() { return particle_books_; }
   std::vector<ChannelEnergy> particle_dissipation() const { return monomer_dissipation(*this); }
   Vec3 total_momentum() const;
   Vec3 total_angular_momentum() const;
-  // Virial pressure (PHYSICS.md 6.4) for a periodic cell; code units F_c / delta_c^2.
+  // Virial pressure (docs/physics.md 6.4) for a periodic cell; code units F_c / delta_c^2.
   double virial_pressure() const { return dustagg::virial_pressure(*this); }
   // The force and torques of contact c at the current state (step() does not keep them per
   // contact: they go straight into the particles' sums, and storing them would cost 72 B a contact).

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dustagg/build/aggregate.hpp"
+#include "dustagg/engine/aggregate.hpp"
 #include "dustagg/io/record.hpp"
 #include "dustagg/physics/material.hpp"
 

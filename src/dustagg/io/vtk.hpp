@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dustagg/build/aggregate.hpp"
+#include "dustagg/engine/aggregate.hpp"
 #include "dustagg/physics/material.hpp"
 
 namespace dustagg {

@@ -1,5 +1,5 @@
 #pragma once
-// The one contact geometry all sub-models share (PHYSICS.md 0.4): n_c points from 2 to 1,
+// The one contact geometry all sub-models share (docs/physics.md 0.4): n_c points from 2 to 1,
 // delta = 2 r1 - d > 0 is overlap.
 #include "dustagg/physics/vec3.hpp"
 
@@ -18,11 +18,11 @@ DUSTAGG_HD inline ContactGeometry contact_geometry(const Vec3& r12, double r1) {
 }
 
 // A contact is made where two monomers touch, d^2 <= touch_distance2(r1), with a tolerance so that
-// exactly touching bonds of a BCCA (d = 2 r1 up to round-off) count as in contact (PHYSICS.md 2.2).
+// exactly touching bonds of a BCCA (d = 2 r1 up to round-off) count as in contact (docs/physics.md 2.2).
 inline constexpr double kTouchTolerance = 1e-10;
 DUSTAGG_HD inline double touch_distance2(double r1) { return 4 * r1 * r1 * (1 + kTouchTolerance); }
 
-// The state a contact carries from step to step (PHYSICS.md 2.4, 2.7; STYLE 4).
+// The state a contact carries from step to step (docs/physics.md 2.4, 2.7; STYLE 4).
 struct ContactState {
   Vec3 n1;       // contact pointer of particle 1, lab frame, unit
   Vec3 n2;       // contact pointer of particle 2, lab frame, unit
@@ -30,7 +30,7 @@ struct ContactState {
   double phi = 0;  // twisting angle
 };
 
-// A new contact at touching (PHYSICS.md 2.2): pointers face each other, no twist.
+// A new contact at touching (docs/physics.md 2.2): pointers face each other, no twist.
 DUSTAGG_HD inline ContactState new_contact_state(const Vec3& nc) { return {-nc, nc, nc, 0.0}; }
 
 // Energy per channel; used both for dissipation books and for stored elastic energy.

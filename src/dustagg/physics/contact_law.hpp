@@ -1,5 +1,5 @@
 #pragma once
-// The full pair interaction (PHYSICS.md 2.8, order of operations 2.10), composed of the normal,
+// The full pair interaction (docs/physics.md 2.8, order of operations 2.10), composed of the normal,
 // sliding, rolling, twisting and damping pieces. Inline, no virtual calls, no allocation: this is
 // the body of the engine's hot loop.
 #include <limits>
@@ -23,10 +23,10 @@ struct ContactParams {
   double damping = 0.0;       // k_n of the relaxation damping; 0 in collisions
   // How an inelastic slip is booked (docs/physics-choices.md). Work: the friction work k x_c
   // (|x| - x_c), which is what the velocity-Verlet motion loses against the capped spring force;
-  // the books then close to O(dt^2). Potential: the exact drop of the spring energy (PHYSICS.md
+  // the books then close to O(dt^2). Potential: the exact drop of the spring energy (docs/physics.md
   // A9), which books an extra k (|x| - x_c)^2 / 2 per slipping step that the motion never had.
   bool slip_books_work = true;
-  // Whether a contact created at delta_new > 0 books -U_n(delta_new) as dissipation (PHYSICS.md
+  // Whether a contact created at delta_new > 0 books -U_n(delta_new) as dissipation (docs/physics.md
   // A31). The skipped potential is regained by the motion through the first velocity-Verlet kick,
   // so booking it double counts on average; off by default. E_create is recorded either way.
   bool creation_books_potential = false;
@@ -74,7 +74,7 @@ DUSTAGG_HD inline ChannelEnergy contact_energy(const ContactParams& p, const Con
   return e;
 }
 
-// The contact law of Wada et al. (2007) (PHYSICS.md 2.5-2.8, order of operations 2.10) as one type
+// The contact law of Wada et al. (2007) (docs/physics.md 2.5-2.8, order of operations 2.10) as one type
 // with two paths over the same terms, as HOOMD-blue's pair loops are templated on their evaluator:
 //   fast: a contact within its elastic limits (most of them, most steps) gets elastic() and
 //         add_velocity_terms(), which the engine runs over blocks of contacts in loops the
@@ -102,7 +102,7 @@ struct WadaContactLaw {
   }
 
   // Whether a contact needs the full path this step: its sliding or rolling displacement or its
-  // (advanced) twist angle beyond the threshold (PHYSICS.md 2.5-2.7).
+  // (advanced) twist angle beyond the threshold (docs/physics.md 2.5-2.7).
   [[gnu::always_inline]] DUSTAGG_HD static bool beyond_elastic(const ContactParams& p, const Vec3& zeta, const Vec3& xi, double phi) {
     return (norm2(zeta) > p.xi_s_crit * p.xi_s_crit) | (norm2(xi) > p.xi_crit * p.xi_crit) | (std::abs(phi) > p.phi_crit);
   }
@@ -112,7 +112,7 @@ struct WadaContactLaw {
   DUSTAGG_HD static bool has_velocity_terms(const ContactParams& p) { return p.damping > 0; }
 
   // The terms that depend on the relative velocity (v_rel_half: v1 - v2 at t_{n+1/2}, image
-  // velocity included): the relaxation damping of PHYSICS.md 4, with its dissipation booked.
+  // velocity included): the relaxation damping of docs/physics.md 4, with its dissipation booked.
   // kDamping: whether p.damping may be nonzero (v_rel_half is read only then).
   template <bool kDamping>
   [[gnu::always_inline]] DUSTAGG_HD static void add_velocity_terms(const ContactParams& p, const Vec3& v_rel_half, const Vec3& nc,

@@ -1,6 +1,6 @@
 #pragma once
 // Artificial pairwise normal damping for relaxation (Tatsuuma et al. 2019 eq. 5 as recalled,
-// PHYSICS.md 4 and A3): F1 = -k_n (m1/t_c) [(v1 - v2).n_c] n_c. In code units c = k_n.
+// docs/physics.md 4 and A3): F1 = -k_n (m1/t_c) [(v1 - v2).n_c] n_c. In code units c = k_n.
 #include "dustagg/physics/vec3.hpp"
 
 namespace dustagg::damping {

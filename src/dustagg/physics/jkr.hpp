@@ -1,5 +1,5 @@
 #pragma once
-// JKR normal interaction in code units (F_c = delta_c = 1), PHYSICS.md 2.1-2.3.
+// JKR normal interaction in code units (F_c = delta_c = 1), docs/physics.md 2.1-2.3.
 // In these units the JKR relations are universal: delta0/delta_c = (16/9)^(1/3) for any material.
 #include <algorithm>
 #include <cmath>
@@ -36,7 +36,7 @@ inline const double kUWAtTouch = [] {
   return 4 * std::cbrt(6.0) * (0.8 * std::pow(a, 5) - 4.0 / 3.0 * std::pow(a, 3.5) + a * a / 3.0);
 }();
 
-// Contact radius alpha = a/a0 from the overlap delta (delta_c units), closed form of PHYSICS.md 2.1.
+// Contact radius alpha = a/a0 from the overlap delta (delta_c units), closed form of docs/physics.md 2.1.
 // Valid on the physical branch delta >= -delta_c; round-off at the break point is clamped. The
 // reference for the fast inversion below and its fallback beyond the table.
 DUSTAGG_HD inline double alpha_of_delta_closed(double delta) {
@@ -57,7 +57,7 @@ DUSTAGG_HD inline double alpha_of_delta_closed(double delta) {
 }
 
 namespace detail {
-// Fast inversion (PHYSICS.md 2.1: "closed form" or "Newton" are both allowed; this is neither
+// Fast inversion (docs/physics.md 2.1: "closed form" or "Newton" are both allowed; this is neither
 // iteration nor cube root, and as exact). With x = sqrt(alpha) = x_b + u, where x_b = 6^(-1/3) is
 // the root at the break point and y_b = delta_b/delta0 = -1.5 x_b, 3x^4 - 2x = y becomes (using
 // 12 x_b^3 = 2) the well-conditioned
@@ -197,7 +197,7 @@ DUSTAGG_HD inline double energy_wada_of_alpha(double alpha) {
          (0.8 * a2 * a2 * alpha - 4.0 / 3.0 * a2 * alpha * std::sqrt(alpha) + a2 / 3.0);
 }
 
-// Normal elastic energy in the paper's convention, U_n(delta = 0) = 0 (PHYSICS.md 2.3).
+// Normal elastic energy in the paper's convention, U_n(delta = 0) = 0 (docs/physics.md 2.3).
 DUSTAGG_HD inline double energy_of_alpha(double alpha) {
   return energy_wada_of_alpha(alpha) - DUSTAGG_JKR_CONSTANT(kUWAtTouch, ::dustagg::jkr::g_device_scalars.uw_at_touch);
 }

@@ -39,7 +39,7 @@ MaterialConstants derive_constants(const Material& mat) {
   c.k_n_N_m = 1.8 / std::cbrt(6.0) * c.F_c_N / c.delta_c_m;
   c.k_s_N_m = 8 * c.a0_m * c.Gstar_Pa;
   c.k_r_N_m = 4 * c.F_c_N / c.R_m;
-  // Twisting stiffness (16/3) G_eff a0^3; G_eff per PHYSICS.md A1.
+  // Twisting stiffness (16/3) G_eff a0^3; G_eff per docs/physics.md A1.
   double g_eff = c.G_Pa / 2;
   if (mat.twist == TwistStiffness::MaterialShear) g_eff = c.G_Pa;
   if (mat.twist == TwistStiffness::Seizinger) g_eff = c.Gstar_Pa;

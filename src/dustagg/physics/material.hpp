@@ -1,11 +1,11 @@
 #pragma once
-// Material parameters (SI, as a user states them) and every derived constant of PHYSICS.md 1.2.
+// Material parameters (SI, as a user states them) and every derived constant of docs/physics.md 1.2.
 // The dynamics run in code units F_c = delta_c = m_1 = t_c = 1; Units converts at the I/O edge.
 #include <string>
 
 namespace dustagg {
 
-// How the twisting spring constant is built (PHYSICS.md A1). The default is the two-body value.
+// How the twisting spring constant is built (docs/physics.md A1). The default is the two-body value.
 enum class TwistStiffness { TwoBody, MaterialShear, Seizinger };
 
 struct Material {

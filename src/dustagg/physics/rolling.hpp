@@ -1,6 +1,6 @@
 #pragma once
 // Rolling spring with the inelastic pointer correction (Dominik & Tielens 1995; Wada et al. 2007),
-// PHYSICS.md 2.6. xi is the full 3-D vector R (n1 + n2) (A23).
+// docs/physics.md 2.6. xi is the full 3-D vector R (n1 + n2) (A23).
 #include "dustagg/physics/sliding.hpp"
 
 namespace dustagg::rolling {

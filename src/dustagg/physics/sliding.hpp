@@ -1,5 +1,5 @@
 #pragma once
-// Sliding spring with the inelastic pointer correction of Wada et al. (2007), PHYSICS.md 2.5.
+// Sliding spring with the inelastic pointer correction of Wada et al. (2007), docs/physics.md 2.5.
 #include "dustagg/physics/vec3.hpp"
 
 namespace dustagg::sliding {

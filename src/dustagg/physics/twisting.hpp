@@ -1,5 +1,5 @@
 #pragma once
-// Twisting spring (Dominik & Tielens 1997; Wada et al. 2007), PHYSICS.md 2.7, limited in both
+// Twisting spring (Dominik & Tielens 1997; Wada et al. 2007), docs/physics.md 2.7, limited in both
 // directions (A22: |phi|, not DustSimulation's one-sided test).
 #include <cmath>
 

@@ -73,7 +73,7 @@ DUSTAGG_HD inline Vec3 rotate(const Vec3& v, const Vec3& theta) { return rotatio
   r.m[6] = tz * x - sy; r.m[7] = tz * y + sx; r.m[8] = c + tz * z;
   return r;
 }
-// The same rotation for the small per-step increments of the integrator (PHYSICS.md 2.4): written
+// The same rotation for the small per-step increments of the integrator (docs/physics.md 2.4): written
 // as R = c I + s' [theta]x + t' theta theta^T with c = cos|theta|, s' = sin|theta|/|theta|,
 // t' = (1 - cos|theta|)/|theta|^2, whose Taylor series (to theta^8, truncation below 1e-21 for
 // |theta| < 0.01) needs no root, division or trigonometric call. Larger angles use sin/cos.

@@ -1,5 +1,5 @@
 #pragma once
-// The study's analyses over collected collisions (PHYSICS.md 8.1-8.4): mean growth efficiency per
+// The study's analyses over collected collisions (docs/physics.md 8.1-8.4): mean growth efficiency per
 // grid point, thresholds, the fixed-slope fit, the m_v1 laws, bootstrap intervals; as JSON.
 #include <vector>
 

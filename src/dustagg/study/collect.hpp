@@ -1,7 +1,7 @@
 #pragma once
 // Gathers a study directory into results.sqlite (one row per collision, one per sphere; rows are
 // keyed by their grid point, so collecting twice never duplicates), a CSV export, and the
-// analyses of PHYSICS.md 8.1-8.4 as results.json; with [variants], the same per variant and the
+// analyses of docs/physics.md 8.1-8.4 as results.json; with [variants], the same per variant and the
 // sensitivity analysis (study/sensitivity.hpp).
 #include <string>
 

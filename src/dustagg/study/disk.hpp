@@ -1,5 +1,5 @@
 #pragma once
-// The disk application (PHYSICS.md Section 9): gas of a protoplanetary disk at one radius, the
+// The disk application (docs/physics.md Section 9): gas of a protoplanetary disk at one radius, the
 // collision velocity of aggregates (Brownian motion + Ormel & Cuzzi 2007 turbulence), and the
 // largest aggregate that still sticks, v_imp(R) < v_bounce(m(R)).
 //
@@ -43,7 +43,7 @@ bool has_placeholder_values(const DiskParams& p);
 DiskParams read_disk_file(const std::string& path);
 DiskParams parse_disk_text(const std::string& toml_text, const std::string& where);
 
-// Gas quantities at the midplane (PHYSICS.md 9.2).
+// Gas quantities at the midplane (docs/physics.md 9.2).
 struct GasState {
   double c_s_cm_s;        // sqrt(k_B T / mu m_H)
   double Omega_K_s;       // sqrt(G M_* / r^3), 1/s
@@ -104,7 +104,7 @@ struct MaxSize {
   double R_cut_cm = 0;
 };
 
-// Scans the log grid [1 um, 1 cm] at points_per_decade (>= 1000, PHYSICS.md 9.4) for the first R
+// Scans the log grid [1 um, 1 cm] at points_per_decade (>= 1000, docs/physics.md 9.4) for the first R
 // with v_imp(R) >= v_bounce(m(R)) = (m / m_v1)^-3/4 m/s, then bisects to rel 1e-12 in R.
 MaxSize max_size(const GasState& g, double phi, double rho1_g_cm3, double m_v1_g, int points_per_decade = 1000);
 

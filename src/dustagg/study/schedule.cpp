@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <variant>
 
-#include "dustagg/build/relax.hpp"
+#include "dustagg/prepare/relax.hpp"
 
 namespace dustagg {
 
@@ -14,7 +14,7 @@ namespace {
 // Monomers of a sphere of radius R (r1) cut from a cell of filling factor phi.
 double sphere_monomers(double phi, double R) { return phi * R * R * R; }
 constexpr double kTouchFillingFactor = 0.005;
-// t_end = C_end (R / r1) (v / 1 m/s)^-1 t_c (PHYSICS.md A2), two bodies.
+// t_end = C_end (R / r1) (v / 1 m/s)^-1 t_c (docs/physics.md A2), two bodies.
 double collision_work(double phi, double R, const CollisionConfig& cfg) {
   const double t_end = cfg.end_coefficient * R / cfg.v_imp_m_s;
   return 2 * sphere_monomers(phi, R) * t_end / cfg.dt;

@@ -8,7 +8,7 @@
 #include <set>
 #include <tuple>
 
-#include "dustagg/build/random.hpp"
+#include "dustagg/engine/random.hpp"
 #include "dustagg/study/logistic.hpp"
 #include "dustagg/study/thresholds.hpp"
 
@@ -238,7 +238,7 @@ nlohmann::json analyse_sensitivity(const std::vector<StudyRuns>& studies, const 
            {{"logistic", "maximum-likelihood fit of P(bounce) = 1/(1+exp(-(ln m - ln m_crit)/w)) to single runs; m_v1 "
                          "jointly over v < fit_v_max with ln m_crit(v) = ln m_v1 - 4/3 ln v; profile-likelihood 68.3% "
                          "interval (log-likelihood drop 0.5)"},
-            {"interpolation", "PHYSICS.md 8.2-8.3: first downward crossing of the sample-mean f_gro, linear in log m; "
+            {"interpolation", "docs/physics.md 8.2-8.3: first downward crossing of the sample-mean f_gro, linear in log m; "
                               "m_v1 by the fixed-slope fit"},
             {"bootstrap", "16-84% over sample ids drawn with replacement, one draw for the baseline and each variant "
                           "with as many samples (paired where the variant shares the spheres)"},

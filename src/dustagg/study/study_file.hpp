@@ -29,7 +29,7 @@ struct StudySpec {
   // preparation
   double strain_rate = 1e-5;  // 1/t_c
   bool relax_fast = false;     // shortened sphere relaxation (demo and tests only)
-  // Open choices of the preparation (PHYSICS.md A3, A19); < 0: the command's own default.
+  // Open choices of the preparation (docs/physics.md A3, A19); < 0: the command's own default.
   double damping = -1;         // k_n of compression and sphere relaxation (0.01)
   double relax_ke = -1;        // sphere relaxation stop: kinetic energy per monomer, F_c delta_c (1e-3)
   double relax_stable = -1;    // sphere relaxation stop: t_c of constant contact count (1e4)
@@ -70,7 +70,7 @@ nlohmann::json study_json(const StudySpec& s);
 // Where a variant's own outputs live: DIR/variants/NAME.
 std::string variant_dir(const std::string& dir, const std::string& name);
 
-// The study's velocity grid 2 x 10^(0.1 i) m/s, i = 0..count-1 (PHYSICS.md 7).
+// The study's velocity grid 2 x 10^(0.1 i) m/s, i = 0..count-1 (docs/physics.md 7).
 std::vector<double> paper_velocity_grid(int count = 11, double base = 2.0, double step = 0.1);
 
 }  // namespace dustagg

@@ -182,7 +182,7 @@ class Planner {
     c.phi = sp.phi; c.radius_r1 = sp.radius_r1; c.sample = sp.sample; c.v_m_s = v;
     const std::string run = (l_.run_dir / name).string();
     c.done_file = (fs::path(run) / "summary.json").string();
-    // The orientation seed is per (phi, R, sample) and shared by all velocities (PHYSICS.md 7).
+    // The orientation seed is per (phi, R, sample) and shared by all velocities (docs/physics.md 7).
     CollideRequest r;
     r.a = sp.done_file;
     r.output = run;

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "dustagg/build/compress.hpp"
-#include "dustagg/build/random.hpp"
+#include "dustagg/prepare/compress.hpp"
+#include "dustagg/engine/random.hpp"
 
 namespace dustagg::study {
 
@@ -130,7 +130,7 @@ double pressure_scale_Pa(const Material& m) {
 
 double P_comp_Pa(double phi, double pressure_scale) {
   if (!(phi > 0 && phi < phi_max())) throw std::invalid_argument("P_comp_Pa: phi must lie in (0, phi_max)");
-  // The formula lives with the compression that measures against it (build/compress.hpp); with
+  // The formula lives with the compression that measures against it (prepare/compress.hpp); with
   // r1 = 1 its E_roll / r1^3 is the pressure scale itself.
   return compressive_strength(phi, pressure_scale, 1.0);
 }

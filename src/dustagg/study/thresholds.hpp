@@ -1,5 +1,5 @@
 #pragma once
-// Bouncing thresholds and their fits (PHYSICS.md 8.2-8.4, 9.1): the threshold mass m_crit(v) per
+// Bouncing thresholds and their fits (docs/physics.md 8.2-8.4, 9.1): the threshold mass m_crit(v) per
 // filling factor, the fixed-slope fit giving m_v1, the power laws of m_v1 against phi and P_comp,
 // and bootstrap intervals over samples. Pure functions on plain values; no I/O.
 //
@@ -16,7 +16,7 @@ namespace dustagg::study {
 
 inline constexpr double kGramsPerKg = 1e3;
 inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-// Paper's fixed slope of log m_crit against log v (PHYSICS.md 8.3).
+// Paper's fixed slope of log m_crit against log v (docs/physics.md 8.3).
 inline constexpr double kBounceSlope = -4.0 / 3.0;
 
 // ---- 8.2: threshold mass along one velocity column ---------------------------------------
@@ -88,12 +88,12 @@ struct LineFit {
 };
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 
-// Closest random packing of equal spheres, phi_max = sqrt(2) pi / 6 (PHYSICS.md 6.4).
+// Closest random packing of equal spheres, phi_max = sqrt(2) pi / 6 (docs/physics.md 6.4).
 double phi_max();
 // E_roll / r1^3 with E_roll = 6 pi^2 gamma r1 xi_crit (A25): 4.73741e5 Pa for ice.
 double pressure_scale_Pa(const Material& m);
-// Tatsuuma et al. 2023 (PHYSICS.md 6.4), from the pressure scale E_roll / r1^3: the formula is
-// build/compress.hpp compressive_strength, the one definition.
+// Tatsuuma et al. 2023 (docs/physics.md 6.4), from the pressure scale E_roll / r1^3: the formula is
+// prepare/compress.hpp compressive_strength, the one definition.
 double P_comp_Pa(double phi, double pressure_scale_Pa);
 
 struct PhiPoint {
@@ -132,7 +132,7 @@ struct AnalysisOptions {
   double pressure_scale_Pa = 4.73741e5;  // ice; use pressure_scale_Pa(material)
 };
 
-// One (phi, R, v) cell: the growth efficiency of each sample, indexed by sample id (PHYSICS.md
+// One (phi, R, v) cell: the growth efficiency of each sample, indexed by sample id (docs/physics.md
 // A8: sample k collides with a copy of itself). Cells with the same phi and the same v (compared
 // exactly: pass the study's grid values) form one velocity column; their order does not matter.
 struct CellSamples {

@@ -1,7 +1,7 @@
-// The bcca stage: grow a ballistic cluster-cluster aggregate (PHYSICS.md 5.1) and write it.
+// The bcca stage: grow a ballistic cluster-cluster aggregate (docs/physics.md 5.1) and write it.
 #include <fmt/core.h>
 
-#include "dustagg/build/bcca.hpp"
+#include "dustagg/prepare/bcca.hpp"
 #include "dustagg/io/aggregate_file.hpp"
 #include "dustagg/io/progress_line.hpp"
 #include "dustagg/tasks/run_stage.hpp"

@@ -1,4 +1,4 @@
-// The compress stage: squeeze an aggregate by its own periodic images (PHYSICS.md 6), writing the
+// The compress stage: squeeze an aggregate by its own periodic images (docs/physics.md 6), writing the
 // cell at each requested filling factor, a CSV log, a progress line, and checkpoints to resume.
 #include <fmt/core.h>
 #include <fmt/ranges.h>
@@ -11,8 +11,8 @@
 #include <optional>
 #include <sstream>
 
-#include "dustagg/build/aggregate_stats.hpp"
-#include "dustagg/build/compress.hpp"
+#include "dustagg/prepare/aggregate_stats.hpp"
+#include "dustagg/prepare/compress.hpp"
 #include "dustagg/io/aggregate_file.hpp"
 #include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dustagg/build/relax.hpp"
+#include "dustagg/prepare/relax.hpp"
 
 namespace dustagg {
 

@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "dustagg/build/compress.hpp"
-#include "dustagg/build/relax.hpp"
-#include "dustagg/build/sphere_cut.hpp"
+#include "dustagg/prepare/compress.hpp"
+#include "dustagg/prepare/relax.hpp"
+#include "dustagg/prepare/sphere_cut.hpp"
 #include "dustagg/collide/collision_run.hpp"
 #include "dustagg/physics/material.hpp"
 

@@ -1,10 +1,10 @@
-// The sphere stage: tile a compressed cell, cut a sphere (PHYSICS.md 6.5) and relax it (6.6).
+// The sphere stage: tile a compressed cell, cut a sphere (docs/physics.md 6.5) and relax it (6.6).
 #include <fmt/core.h>
 
 #include <cmath>
 
-#include "dustagg/build/aggregate_stats.hpp"
-#include "dustagg/build/sphere_cut.hpp"
+#include "dustagg/prepare/aggregate_stats.hpp"
+#include "dustagg/prepare/sphere_cut.hpp"
 #include "dustagg/io/aggregate_file.hpp"
 #include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
@@ -65,7 +65,7 @@ RunStatus run_sphere(const SphereRequest& req, const std::atomic<bool>& stop, co
     out.properties["relaxation"] = rj;
     add_provenance(out, "relax", relax_options_json(ro));
   }
-  // Centred on the centre of mass: the collision setup (PHYSICS.md 7) places bodies by it.
+  // Centred on the centre of mass: the collision setup (docs/physics.md 7) places bodies by it.
   translate(out.agg, -center_of_mass(out.agg.particles));
   write_aggregate_file(req.output, out);
   const AggregateStats s = compute_stats(out.agg, c.r1);

@@ -1,11 +1,11 @@
-#include "dustagg/build/bcca.hpp"
+#include "dustagg/prepare/bcca.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-#include "dustagg/build/first_contact.hpp"
-#include "dustagg/build/random.hpp"
+#include "dustagg/prepare/first_contact.hpp"
+#include "dustagg/engine/random.hpp"
 
 namespace dustagg {
 
@@ -25,7 +25,7 @@ Vec3 mean(const std::vector<Vec3>& x) {
   return s / static_cast<double>(x.size());
 }
 
-double enclosing_radius(const std::vector<Vec3>& x, double r1) {  // R_X of PHYSICS.md 5.1 step 3
+double enclosing_radius(const std::vector<Vec3>& x, double r1) {  // R_X of docs/physics.md 5.1 step 3
   double m2 = 0;
   for (const Vec3& p : x) m2 = std::fmax(m2, norm2(p));
   return std::sqrt(m2) + r1;

@@ -1,10 +1,10 @@
-#include "dustagg/build/cpe.hpp"
+#include "dustagg/prepare/cpe.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <unordered_map>
 
-#include "dustagg/build/random.hpp"
+#include "dustagg/engine/random.hpp"
 #include "dustagg/physics/jkr.hpp"
 
 namespace dustagg {

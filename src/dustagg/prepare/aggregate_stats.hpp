@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "dustagg/build/aggregate.hpp"
+#include "dustagg/engine/aggregate.hpp"
 
 namespace dustagg {
 
@@ -16,7 +16,7 @@ struct AggregateStats {
   double radius_outer = 0;     // max |x_i - x_cm| + r1
   double radius_gyration = 0;  // of the monomer centres
   double radius_characteristic = 0;  // sqrt(5/3) R_g: the radius of a homogeneous sphere with this R_g
-  // Filling factor: cells N (4 pi/3) r1^3 / L^3 (PHYSICS.md 6.4); open aggregates N (r1/R_c)^3 with
+  // Filling factor: cells N (4 pi/3) r1^3 / L^3 (docs/physics.md 6.4); open aggregates N (r1/R_c)^3 with
   // R_c the characteristic radius (Mukai et al. 1992; Kataoka et al. 2013), which for a cut sphere
   // equals its cut radius. The outer-radius variant N (r1/R_outer)^3 is reported beside it.
   double filling_factor = 0;

@@ -1,12 +1,12 @@
 #pragma once
-// Ballistic cluster-cluster aggregation by hierarchical doubling (PHYSICS.md 5.1, A6): two
+// Ballistic cluster-cluster aggregation by hierarchical doubling (docs/physics.md 5.1, A6): two
 // copies of A_k, each turned by an independent uniform random rotation, meet along an isotropic
 // direction with an impact parameter uniform over the disc of radius R_A + R_B; they stick where
 // they first touch (5.2) without restructuring. Pure geometry: no dynamics, no damping (4).
 #include <cstdint>
 #include <vector>
 
-#include "dustagg/build/aggregate.hpp"
+#include "dustagg/engine/aggregate.hpp"
 
 namespace dustagg {
 
@@ -27,7 +27,7 @@ bool is_power_of_two(std::size_t n);
 BccaResult build_bcca(const BccaOptions& opt, double r1);
 
 // Least-squares slope of log N against log R_g over the levels with N >= n_min: the fractal
-// dimension D_f of R_g ~ N^(1/D_f) (oracle 15 of PHYSICS.md Section 10).
+// dimension D_f of R_g ~ N^(1/D_f) (oracle 15 of docs/physics.md Section 10).
 double fractal_dimension(const std::vector<std::size_t>& level_n, const std::vector<double>& level_rg,
                          std::size_t n_min = 16);
 

@@ -1,10 +1,10 @@
 #pragma once
-// Damped relaxation of an open aggregate (PHYSICS.md 6.6, A19): the contact law plus the pairwise
+// Damped relaxation of an open aggregate (docs/physics.md 6.6, A19): the contact law plus the pairwise
 // normal damping of Section 4 until the contact count has settled, then fragments are dropped and
 // the rigid motion (COM velocity, total angular momentum) is removed.
 #include <functional>
 
-#include "dustagg/build/aggregate.hpp"
+#include "dustagg/engine/aggregate.hpp"
 
 namespace dustagg {
 

@@ -1,11 +1,11 @@
 #pragma once
-// "Connect identical compressed BCCAs and cut out a sphere" (PHYSICS.md 6.5, A20, A26): tile the
+// "Connect identical compressed BCCAs and cut out a sphere" (docs/physics.md 6.5, A20, A26): tile the
 // periodic cell, keep the copies whose centres lie within R of a random centre, carry every
 // contact (pointers, twist angle, previous normal) to the matching pair of copies, keep the
 // largest component, and zero the velocities. Relaxation (6.6) is a separate step (relax.hpp).
 #include <cstdint>
 
-#include "dustagg/build/aggregate.hpp"
+#include "dustagg/engine/aggregate.hpp"
 
 namespace dustagg {
 

@@ -1,4 +1,4 @@
-#include "dustagg/build/aggregate_stats.hpp"
+#include "dustagg/prepare/aggregate_stats.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "dustagg/build/first_contact.hpp"
+#include "dustagg/prepare/first_contact.hpp"
 
 #include <cmath>
 #include <unordered_map>

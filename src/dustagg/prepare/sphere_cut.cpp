@@ -1,9 +1,9 @@
-#include "dustagg/build/sphere_cut.hpp"
+#include "dustagg/prepare/sphere_cut.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "dustagg/build/random.hpp"
+#include "dustagg/engine/random.hpp"
 
 namespace dustagg {
 

@@ -25,7 +25,7 @@ Aggregate extract_aggregate(const Stepper& sys);
 
 Vec3 center_of_mass(const Particles& p);
 // Rigid rotation about the centre of mass by a rotation vector: positions, velocities, spins and
-// all lab-frame contact pointers turn together (PHYSICS.md 2.4, A26).
+// all lab-frame contact pointers turn together (docs/physics.md 2.4, A26).
 void rotate_rigidly(Aggregate& agg, const Vec3& rotation);
 void translate(Aggregate& agg, const Vec3& offset);
 // Puts the monomers in Morton order (bins of 2 r1) and the contacts in ascending order of their

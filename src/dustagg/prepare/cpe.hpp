@@ -1,10 +1,10 @@
 #pragma once
-// Closest-packing-and-particle-extraction spheres (Arakawa et al. 2023; PHYSICS.md 5.3): an fcc
+// Closest-packing-and-particle-extraction spheres (Arakawa et al. 2023; docs/physics.md 5.3): an fcc
 // lattice at the equilibrium contact distance, cut to a sphere, thinned at random to the target
 // filling factor, largest component kept. Not relaxed here (see relax.hpp).
 #include <cstdint>
 
-#include "dustagg/build/aggregate.hpp"
+#include "dustagg/engine/aggregate.hpp"
 #include "dustagg/physics/material.hpp"
 
 namespace dustagg {

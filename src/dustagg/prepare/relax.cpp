@@ -1,4 +1,4 @@
-#include "dustagg/build/relax.hpp"
+#include "dustagg/prepare/relax.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,13 +1,13 @@
 #pragma once
 // Compression of an aggregate in a cubic periodic box whose side shrinks at a constant strain
-// rate (PHYSICS.md 6; Kataoka et al. 2013, Tatsuuma et al. 2023): L(t) = L_s exp(-C_v (t - t_s)),
+// rate (docs/physics.md 6; Kataoka et al. 2013, Tatsuuma et al. 2023): L(t) = L_s exp(-C_v (t - t_s)),
 // particle coordinates are not rescaled, the aggregate is squeezed by its own images through the
 // faces, and the relaxation damping of Section 4 is on (A4).
 #include <cstdint>
 #include <functional>
 #include <vector>
 
-#include "dustagg/build/aggregate.hpp"
+#include "dustagg/engine/aggregate.hpp"
 
 namespace dustagg {
 
@@ -72,7 +72,7 @@ inline constexpr int64_t kCompressStopPoll = 100;
 Aggregate make_initial_cell(const Aggregate& agg, double r1);
 
 // The side L <= cell.box.L at which the aggregate first touches one of its own images (just
-// above it), solved exactly as a ballistic approach per image shift (PHYSICS.md 5.2).
+// above it), solved exactly as a ballistic approach per image shift (docs/physics.md 5.2).
 double first_image_contact_side(const Aggregate& cell, double r1);
 
 // Number of pairs closer than 2 r1 in the periodic box of side L that are not contacts of cell.
@@ -89,7 +89,7 @@ StepTimers compress_cell(Aggregate cell, const ContactParams& params, const Comp
 StepTimers continue_compression(System& sys, const CompressOptions& opt, const CompressCallbacks& cb, CompressCursor cur,
                                 bool* interrupted = nullptr);
 
-// Tatsuuma et al. (2023) compressive strength, PHYSICS.md 6.4: E_roll / r1^3 (1/phi - 1/phi_max)^-3
+// Tatsuuma et al. (2023) compressive strength, docs/physics.md 6.4: E_roll / r1^3 (1/phi - 1/phi_max)^-3
 // (in the units E_roll and r1 are given in).
 double compressive_strength(double phi, double E_roll, double r1);
 // Arakawa et al. (2019) mean coordination of compressed BCCAs, 2 + 9.38 phi^1.62 (6.4).

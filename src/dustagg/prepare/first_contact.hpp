@@ -1,5 +1,5 @@
 #pragma once
-// Ballistic first contact (PHYSICS.md 5.2): body B moves along e; the smallest s >= 0 at which a
+// Ballistic first contact (docs/physics.md 5.2): body B moves along e; the smallest s >= 0 at which a
 // monomer of B touches one of A (centre distance 2 r1). O(N) with a 2-D grid on the plane normal
 // to e. Used by BCCA and to place colliding bodies.
 #include <optional>

@@ -1,4 +1,4 @@
-#include "dustagg/build/compress.hpp"
+#include "dustagg/prepare/compress.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <unordered_set>
 
-#include "dustagg/build/aggregate_stats.hpp"
-#include "dustagg/build/first_contact.hpp"
+#include "dustagg/prepare/aggregate_stats.hpp"
+#include "dustagg/prepare/first_contact.hpp"
 
 namespace dustagg {
 
@@ -137,7 +137,7 @@ double first_image_contact_side(const Aggregate& cell, double r1) {
   const double L0 = cell.box.L;
   if (new_touching_pairs(cell, L0, r1) > 0) return L0;  // already touching: nothing to skip
   // As L falls from L0 the image of the aggregate displaced by L s moves rigidly along -s: a
-  // ballistic approach, solved exactly by the first-contact search of PHYSICS.md 5.2 (B = the
+  // ballistic approach, solved exactly by the first-contact search of docs/physics.md 5.2 (B = the
   // image at L0, e = -s/|s|, travel tau, so L = L0 - tau/|s|). The first touch is the largest L
   // over the shifts; |s_k| <= 2 covers every L above a quarter of the aggregate's extent.
   double best = 0;

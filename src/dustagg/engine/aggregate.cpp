@@ -1,4 +1,4 @@
-#include "dustagg/build/aggregate.hpp"
+#include "dustagg/engine/aggregate.hpp"
 
 #include <algorithm>
 #include <numeric>
