@@ -159,6 +159,7 @@ void print_collect(const CollectReport& r, const std::string& dir) {
                r.shadow_outcome_changes);
   if (r.results.contains("m_v1_g"))
     for (const auto& [phi, m] : r.results["m_v1_g"].items()) fmt::print("  phi {}: m_v1 = {:.3e} g\n", phi, m.get<double>());
+  fmt::print("{}", precision_table(r.results));
   if (!r.sensitivity.is_null()) {
     fmt::print("  variants: {} collisions ({} missing), {:.4g} particle-steps; {} and {}\n", r.variant_collisions,
                r.variant_missing, r.particle_steps_variants, (fs::path(dir) / "sensitivity.json").string(),
@@ -262,8 +263,10 @@ void add_study_command(CLI::App& app) {
     if (!ta->id.empty()) return run_task_here(ta->file, ta->dir, ta->id, *task_device);
     if (ta->stage.empty()) throw InputError("study task", "give --id ID, or --stage and --index");
     const StudySpec spec = prepare_directory(ta->file, ta->dir, false);
-    // A search's plan grows between rounds, so a position within a stage names different tasks.
-    if (spec.grid_mode == "search")
+    // A search's plan grows between rounds, so a position within a stage names different tasks
+    // (not so the preparation's, planned whole before any search).
+    const Stage st = stage_from_string(ta->stage);
+    if (spec.grid_mode == "search" && st != Stage::Bcca && st != Stage::Compress)
       throw InputError("--index", "a threshold search's tasks are named by --id (their positions change between rounds)");
     const auto tasks = plan_study(spec, ta->dir);
     const auto ids = tasks_of_stage(tasks, stage_from_string(ta->stage));

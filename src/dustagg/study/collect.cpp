@@ -14,6 +14,8 @@
 #include "dustagg/io/atomic_file.hpp"
 #include "dustagg/io/manifest.hpp"
 #include "dustagg/study/analysis.hpp"
+#include "dustagg/prepare/relax.hpp"
+#include "dustagg/study/schedule.hpp"
 #include "dustagg/study/sensitivity.hpp"
 #include "dustagg/study/tasks.hpp"
 
@@ -80,20 +82,30 @@ CollectReport collect_one(const StudySpec& spec, const std::vector<StudyTask>& t
   fs::create_directories(out);
   const std::string db_path = (fs::path(out) / "results.sqlite").string();
   Db db(db_path);
+  // Tables written before cuts existed lack the column and key them without it: rebuilt (collect
+  // writes every row from the run files again anyway).
+  if (sqlite3_exec(db.get(), "SELECT cut FROM collisions LIMIT 0", nullptr, nullptr, nullptr) != SQLITE_OK ||
+      sqlite3_exec(db.get(), "SELECT cut FROM spheres LIMIT 0", nullptr, nullptr, nullptr) != SQLITE_OK) {
+    db.exec("DROP TABLE IF EXISTS collisions");
+    db.exec("DROP TABLE IF EXISTS spheres");
+  }
   db.exec("CREATE TABLE IF NOT EXISTS collisions (phi REAL, radius_r1 REAL, v_m_per_s REAL, sample INTEGER, "
           "monomers_1 INTEGER, monomers_2 INTEGER, mass_g REAL, f_gro REAL, f_gro_footnote REAL, outcome TEXT, "
           "n_largest INTEGER, n_clusters INTEGER, energy_error_rel REAL, compression_efficiency REAL, "
           "transition_efficiency REAL, stretching_dissipation_ratio REAL, delta_U_max_J REAL, K_ini_J REAL, "
-          "t_contact_s REAL, t_max_compression_s REAL, steps INTEGER, wall_s REAL, run_dir TEXT, "
-          "PRIMARY KEY (phi, radius_r1, v_m_per_s, sample))");
+          "t_contact_s REAL, t_max_compression_s REAL, steps INTEGER, wall_s REAL, run_dir TEXT, cut INTEGER, "
+          "PRIMARY KEY (phi, radius_r1, v_m_per_s, sample, cut))");
   db.exec("CREATE TABLE IF NOT EXISTS spheres (phi REAL, radius_r1 REAL, sample INTEGER, monomers INTEGER, "
-          "contacts INTEGER, mean_coordination REAL, path TEXT, PRIMARY KEY (phi, radius_r1, sample))");
+          "contacts INTEGER, mean_coordination REAL, path TEXT, cut INTEGER, PRIMARY KEY (phi, radius_r1, sample, cut))");
   db.exec("BEGIN");
-  Stmt ins(db.get(), "INSERT OR REPLACE INTO collisions VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
-  Stmt sph(db.get(), "INSERT OR REPLACE INTO spheres VALUES (?,?,?,?,?,?,?)");
+  Stmt ins(db.get(), "INSERT OR REPLACE INTO collisions VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
+  Stmt sph(db.get(), "INSERT OR REPLACE INTO spheres VALUES (?,?,?,?,?,?,?,?)");
   std::ostringstream csv;
   csv << "phi,radius_r1,v_m_per_s,sample,monomers_1,monomers_2,mass_g,f_gro,f_gro_footnote,outcome,energy_error_rel,"
-         "compression_efficiency,transition_efficiency,stretching_dissipation_ratio,run_dir\n";
+         "compression_efficiency,transition_efficiency,stretching_dissipation_ratio,run_dir,cut\n";
+  StudyCosts costs;
+  for (const StudyTask& t : tasks)
+    if (t.stage == Stage::Compress && costs.compression_per_cell == 0) costs.compression_per_cell = estimated_work(t, tasks);
   for (const StudyTask& t : tasks) {
     if (t.stage == Stage::Sphere && task_done(t)) {
       const AggregateFile f = read_aggregate_file(t.done_file);
@@ -101,15 +113,23 @@ CollectReport collect_one(const StudySpec& spec, const std::vector<StudyTask>& t
       sph.bind(1, t.phi); sph.bind(2, t.radius_r1); sph.bind(3, static_cast<int64_t>(t.sample));
       sph.bind(4, static_cast<int64_t>(f.agg.size())); sph.bind(5, static_cast<int64_t>(f.agg.contacts.size()));
       sph.bind(6, n > 0 ? 2.0 * f.agg.contacts.size() / n : 0.0); sph.bind(7, t.done_file);
+      sph.bind(8, static_cast<int64_t>(t.cut));
       sph.run();
       ++rep.spheres;
+      // Its relaxation's particle-steps: the cut's monomers over the relaxation's steps.
+      if (f.properties.contains("relaxation") && std::holds_alternative<SphereRequest>(t.request)) {
+        const auto& rj = f.properties["relaxation"];
+        const double dt = std::get<SphereRequest>(t.request).relax.resolve().dt;
+        costs.spheres_particle_steps += rj.value("monomers_before", n) * rj.value("time_tc", 0.0) / dt;
+      }
+      ++costs.spheres;
     }
     if (t.stage != Stage::Collide) continue;
     if (!task_done(t)) { ++rep.missing; continue; }
     std::ifstream in(t.done_file);
     const auto s = nlohmann::json::parse(in);
     CollisionRecord r;
-    r.phi = t.phi; r.radius_r1 = t.radius_r1; r.v_m_s = t.v_m_s; r.sample = t.sample;
+    r.phi = t.phi; r.radius_r1 = t.radius_r1; r.v_m_s = t.v_m_s; r.sample = t.sample; r.cut = t.cut;
     r.monomers = s["monomers"]["body1"].get<double>();
     r.mass_g = r.monomers * mc.m1_kg * 1e3;
     r.f_gro = s["f_gro"].get<double>();
@@ -123,17 +143,19 @@ CollectReport collect_one(const StudySpec& spec, const std::vector<StudyTask>& t
     ins.bind(16, num(s, "ratios", "stretching_dissipation_ratio")); ins.bind(17, num(s, "ratios", "Delta_U_max_J"));
     ins.bind(18, num(s, "K_ini_J")); ins.bind(19, num(s, "phases", "t_contact_s"));
     ins.bind(20, num(s, "phases", "t_max_compression_s")); ins.bind(21, s["steps"].get<int64_t>());
-    ins.bind(22, num(s, "wall_s")); ins.bind(23, run_dir);
+    ins.bind(22, num(s, "wall_s")); ins.bind(23, run_dir); ins.bind(24, static_cast<int64_t>(t.cut));
     ins.run();
-    csv << fmt::format("{},{},{},{},{},{},{:.6e},{:.6f},{:.6f},{},{:.3e},{:.6f},{:.6f},{:.6f},{}\n", t.phi, t.radius_r1,
+    csv << fmt::format("{},{},{},{},{},{},{:.6e},{:.6f},{:.6f},{},{:.3e},{:.6f},{:.6f},{:.6f},{},{}\n", t.phi, t.radius_r1,
                        t.v_m_s, t.sample, s["monomers"]["body1"].get<int64_t>(), s["monomers"]["body2"].get<int64_t>(),
                        r.mass_g, r.f_gro, num(s, "f_gro_at_footnote_time"), s["outcome"].get<std::string>(),
                        num(s, "energy_error_rel"), num(s, "ratios", "compression_efficiency"),
-                       num(s, "ratios", "transition_efficiency"), num(s, "ratios", "stretching_dissipation_ratio"), run_dir);
+                       num(s, "ratios", "transition_efficiency"), num(s, "ratios", "stretching_dissipation_ratio"), run_dir,
+                       t.cut);
+    const double ps = s["monomers"]["body1"].get<double>() + s["monomers"]["body2"].get<double>();
+    r.particle_steps = ps * s["steps"].get<double>();
     records.push_back(r);
     ++rep.collisions;
-    const double ps = s["monomers"]["body1"].get<double>() + s["monomers"]["body2"].get<double>();
-    rep.particle_steps += ps * s["steps"].get<double>();
+    rep.particle_steps += r.particle_steps;
     if (s.contains("early_end") && s["early_end"].value("mode", "") == "shadow") {
       const auto& e = s["early_end"];
       ++rep.shadow_runs;
@@ -144,7 +166,7 @@ CollectReport collect_one(const StudySpec& spec, const std::vector<StudyTask>& t
   }
   db.exec("COMMIT");
   write_text_atomically((fs::path(out) / "results.csv").string(), csv.str());
-  rep.results = analyse_study(spec, records);
+  rep.results = analyse_study(spec, records, costs);
   rep.results["study"] = spec.name;
   rep.results["code"] = code_json();
   rep.results["collisions_collected"] = rep.collisions;

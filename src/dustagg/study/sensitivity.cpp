@@ -85,13 +85,13 @@ Estimates estimate(const StudyRuns& s, const Draw& draw, const SensitivityOption
 // taken on these, so that a variant run on part of the grid, or one whose runs are not all done,
 // is compared with the baseline on the same cells and not with cells it never had.
 StudyRuns on_common_cells(const StudyRuns& s, const StudyRuns& other) {
-  using Cell = std::tuple<double, double, double, int>;
+  using Cell = std::tuple<double, double, double, int, int>;
   std::set<Cell> theirs;
-  for (const CollisionRecord& r : other.runs) theirs.insert({r.phi, r.radius_r1, r.v_m_s, r.sample});
+  for (const CollisionRecord& r : other.runs) theirs.insert({r.phi, r.radius_r1, r.v_m_s, r.sample, r.cut});
   StudyRuns c = s;
   c.runs.clear();
   for (const CollisionRecord& r : s.runs)
-    if (theirs.count({r.phi, r.radius_r1, r.v_m_s, r.sample})) c.runs.push_back(r);
+    if (theirs.count({r.phi, r.radius_r1, r.v_m_s, r.sample, r.cut})) c.runs.push_back(r);
   return c;
 }
 

@@ -167,9 +167,23 @@ StudySpec parse_study(const toml::table& root, const std::string& path) {
   }
 
   const auto& g = r.sub(root, "grid", true);
-  r.check_keys(g, "grid", {"filling_factors", "radii_r1", "velocities_m_per_s", "velocity_count", "mode", "search_tolerance"});
+  r.check_keys(g, "grid", {"filling_factors", "radii_r1", "velocities_m_per_s", "velocity_count", "mode", "search_tolerance",
+                        "cuts_per_cell", "search_precision", "search_batch", "search_budget"});
   s.grid_mode = r.choice(g, "grid", "mode", {"full", "search"}, "full");
   s.search_tolerance = r.positive(g, "grid", "search_tolerance", s.search_tolerance);
+  s.cuts_per_cell = static_cast<int>(r.whole(g, "grid", "cuts_per_cell", 1, 1, 1000));
+  s.search_batch = static_cast<int>(r.whole(g, "grid", "search_batch", 2, 1, 1e4));
+  s.search_budget = static_cast<int>(r.whole(g, "grid", "search_budget", 0, 0, 1e7));
+  if (g.get("search_precision")) {
+    s.search_precision = r.number(g, "grid", "search_precision", 0);
+    if (!(s.search_precision > 1))
+      throw InputError(r.where("grid", "search_precision"), "must be a factor above 1 (e.g. 1.3: m_v1 to x/1.3 at 1 sigma)");
+    if (s.grid_mode != "search")
+      throw InputError(r.where("grid", "search_precision"), "needs mode = \"search\" (the design places the runs of a search)");
+  }
+  for (const char* k : {"search_batch", "search_budget"})
+    if (g.get(k) && !(s.search_precision > 0))
+      throw InputError(r.where("grid", k), "belongs to the sequential design: set search_precision too");
   s.filling_factors = r.numbers(g, "grid", "filling_factors", true);
   if (s.filling_factors.empty()) throw InputError(r.where("grid", "filling_factors"), "empty grid");
   for (double phi : s.filling_factors)
@@ -398,6 +412,12 @@ nlohmann::json study_json(const StudySpec& s) {
   if (s.damping > 0) j["damping"] = s.damping;
   if (s.relax_ke > 0) j["relax_ke"] = s.relax_ke;
   if (s.relax_stable > 0) j["relax_stable"] = s.relax_stable;
+  if (s.cuts_per_cell != 1) j["cuts_per_cell"] = s.cuts_per_cell;
+  if (s.search_precision > 0) {
+    j["search_precision"] = s.search_precision;
+    j["search_batch"] = s.search_batch;
+    j["search_budget"] = s.search_budget;
+  }
   if (!s.variants.empty()) {
     nlohmann::json vs = nlohmann::json::object();
     for (const auto& v : s.variants)

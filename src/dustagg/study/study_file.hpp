@@ -26,6 +26,16 @@ struct StudySpec {
   // and bisect the threshold to a relative width search_tolerance (study/search.hpp).
   std::string grid_mode = "full";
   double search_tolerance = 0.1;
+  // Spheres cut from each compressed cell (other centres of its tiling, the seed picks them), each
+  // collided like a sample of its own; the cell stays the unit that is resampled (docs/studies.md,
+  // "Samples beyond cells"). 1: one sphere per cell, the ids and seeds of studies written before.
+  int cuts_per_cell = 1;
+  // Search mode, the sequential design (study/search_design.hpp): > 1 places each filling
+  // factor's collisions below fit_v_max where they shrink the logistic m_v1's interval most, until
+  // m_v1 is known to this factor at 1 sigma; 0 keeps the per-column bisection.
+  double search_precision = 0;
+  int search_batch = 2;    // collisions the design places at a time
+  int search_budget = 0;   // at most this many design collisions per filling factor (0: no cap)
   // preparation
   double strain_rate = 1e-5;  // 1/t_c
   bool relax_fast = false;     // shortened sphere relaxation (demo and tests only)

@@ -12,7 +12,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "dustagg/physics/material.hpp"
+#include "dustagg/study/schedule.hpp"
 #include "dustagg/study/search.hpp"
+#include "dustagg/study/search_design.hpp"
+#include "dustagg/study/thresholds.hpp"
 
 namespace fs = std::filesystem;
 
@@ -146,20 +150,25 @@ class Planner {
     }
   }
 
-  std::size_t sphere(double phi, double R, int k) {
-    const auto key = std::make_tuple(phi, R, k);
-    if (const auto it = sphere_of_.find(key); it != sphere_of_.end()) return it->second;
+  // Cut c >= 2 of a cell: a sphere of its own (another centre in the tiling, drawn by its seed;
+  // another orientation of the tiling is only a rotation of the sphere, which the collision's own
+  // orientation seed draws anyway) and collisions of its own. Cut 1 keeps the names and seeds of
+  // the studies written before cuts existed.
+  static std::string cut_tag(int cut) { return cut == 1 ? "" : fmt::format("_c{}", cut); }
+  static uint64_t cut_seed(uint64_t seed, int cut) { return cut == 1 ? seed : mix(seed, static_cast<uint64_t>(cut)); }
+
+  StudyTask make_sphere(double phi, double R, int k, int cut) const {
     StudyTask sp;
-    const std::string name = fmt::format("sphere_phi{}_R{}_s{}", phi_tag(phi), R, k);
+    const std::string name = fmt::format("sphere_phi{}_R{}_s{}{}", phi_tag(phi), R, k, cut_tag(cut));
     sp.id = own(VariantShares::Spheres) + name;
     sp.stage = Stage::Sphere;
     sp.variant = owner(VariantShares::Spheres);
-    sp.phi = phi; sp.radius_r1 = R; sp.sample = k;
+    sp.phi = phi; sp.radius_r1 = R; sp.sample = k; sp.cut = cut;
     sp.done_file = (l_.sphere_dir / (name + ".agg")).string();
     SphereRequest r;
     r.cell = (l_.cell_dir / fmt::format("cell_s{}_phi{}.agg", k, phi_tag(phi))).string();
     r.radius_r1 = R;
-    r.seed = mix(s_.seed, static_cast<uint64_t>(phi * 1e4) * 100000 + tenths(R) * 10 + k);
+    r.seed = cut_seed(mix(s_.seed, static_cast<uint64_t>(phi * 1e4) * 100000 + tenths(R) * 10 + k), cut);
     r.output = sp.done_file;
     // The study's unset values (<= 0) leave the stage's defaults, as an absent option does.
     r.relax.fast = s_.relax_fast;
@@ -167,33 +176,47 @@ class Planner {
     if (s_.relax_stable > 0) r.relax.stable = s_.relax_stable;
     if (s_.damping > 0) r.relax.damping = s_.damping;
     sp.request = r;
+    return sp;
+  }
+
+  std::size_t sphere(double phi, double R, int k, int cut = 1) {
+    const auto key = std::make_tuple(phi, R, k, cut);
+    if (const auto it = sphere_of_.find(key); it != sphere_of_.end()) return it->second;
+    StudyTask sp = make_sphere(phi, R, k, cut);
     sp.deps = {compress_of_[k]};
     sphere_of_[key] = t_.add(sp);
     return sphere_of_[key];
   }
 
-  void collision(std::size_t si, double v) {
-    const StudyTask sp = t_[si];
+  StudyTask make_collision(const StudyTask& sp, double v) const {
     StudyTask c;
-    const std::string name = fmt::format("phi{}_R{}_s{}_v{:.3f}", phi_tag(sp.phi), sp.radius_r1, sp.sample, v);
+    const std::string name =
+        fmt::format("phi{}_R{}_s{}{}_v{:.3f}", phi_tag(sp.phi), sp.radius_r1, sp.sample, cut_tag(sp.cut), v);
     c.id = l_.id_prefix + "collide_" + name;
     c.stage = Stage::Collide;
     c.variant = l_.variant;
-    c.phi = sp.phi; c.radius_r1 = sp.radius_r1; c.sample = sp.sample; c.v_m_s = v;
+    c.phi = sp.phi; c.radius_r1 = sp.radius_r1; c.sample = sp.sample; c.cut = sp.cut; c.v_m_s = v;
     const std::string run = (l_.run_dir / name).string();
     c.done_file = (fs::path(run) / "summary.json").string();
-    // The orientation seed is per (phi, R, sample) and shared by all velocities (docs/physics.md 7).
+    // The orientation seed is per (phi, R, sample, cut) and shared by all velocities (docs/physics.md 7).
     CollideRequest r;
     r.a = sp.done_file;
     r.output = run;
     r.cfg.v_imp_m_s = v;
-    r.cfg.seed = mix(s_.seed, 7 + static_cast<uint64_t>(sp.phi * 1e4) * 1000 + static_cast<uint64_t>(sp.radius_r1) * 10 + sp.sample);
+    r.cfg.seed = cut_seed(
+        mix(s_.seed, 7 + static_cast<uint64_t>(sp.phi * 1e4) * 1000 + static_cast<uint64_t>(sp.radius_r1) * 10 + sp.sample),
+        sp.cut);
     r.cfg.dt = s_.dt;
     r.cfg.end_coefficient = s_.end_coefficient;
     r.cfg.early_end = early_end_from_string(s_.early_end);  // checked when the study file was read
     r.cfg.progress = false;
     if (s_.snapshot_every > 0) r.cfg.snapshot_every = s_.snapshot_every;
     c.request = r;
+    return c;
+  }
+
+  void collision(std::size_t si, double v) {
+    StudyTask c = make_collision(t_[si], v);
     c.deps = {si};
     last_collision_ = t_.add(c);
   }
@@ -203,18 +226,54 @@ class Planner {
   std::optional<double> cell(double phi, double R, double v, const std::vector<double>& rungs_after = {}) {
     double sum = 0;
     bool complete = true;
-    for (int k = 1; k <= s_.samples; ++k) {
-      collision(sphere(phi, R, k), v);
-      t_[last_collision_].search_rungs_after = rungs_after;
-      const StudyTask& c = t_[last_collision_];
-      if (!task_done(c)) { complete = false; continue; }
+    for (int k = 1; k <= s_.samples; ++k)
+      for (int cut = 1; cut <= s_.cuts_per_cell; ++cut) {
+        collision(sphere(phi, R, k, cut), v);
+        t_[last_collision_].search_rungs_after = rungs_after;
+        const StudyTask& c = t_[last_collision_];
+        if (!task_done(c)) { complete = false; continue; }
+        std::ifstream in(c.done_file);
+        const auto j = nlohmann::json::parse(in, nullptr, false);
+        if (j.is_discarded() || !j.contains("f_gro")) { complete = false; continue; }
+        sum += j["f_gro"].get<double>();
+      }
+    if (!complete) return std::nullopt;
+    return sum / (s_.samples * s_.cuts_per_cell);
+  }
+
+  // The sequential design of one filling factor over the velocities below fit_v_max
+  // (study/search_design.hpp): every batch it has placed, as spheres and collisions.
+  void design(double phi) {
+    study::DesignSpace sp;
+    for (double v : s_.velocities_m_s) if (v < s_.fit_v_max_m_s) sp.velocities.push_back(v);
+    if (sp.velocities.empty()) return;
+    sp.radii_r1 = study::design_radii(s_.radii_r1.at(phi), s_.search_tolerance);
+    sp.cells = s_.samples;
+    sp.cuts = s_.cuts_per_cell;
+    // Units of the estimator's x (sensitivity.cpp joint_x): ln of the mass in g + (4/3) ln v.
+    const double m1_g = derive_constants(s_.material).m1_kg * study::kGramsPerKg;
+    sp.x_of = [phi, m1_g](double R, double v) { return std::log(m1_g * phi * R * R * R) - study::kBounceSlope * std::log(v); };
+    const std::vector<StudyTask> none;
+    sp.collision_cost = [&](double R, double v) { return estimated_work(make_collision(make_sphere(phi, R, 1, 1), v), none); };
+    sp.sphere_cost = [&](double R) { return estimated_work(make_sphere(phi, R, 1, 1), none); };
+    const double m1 = m1_g;
+    const double f_threshold = s_.threshold;
+    const study::DesignResult result = [&](const study::DesignPoint& p) -> std::optional<study::Outcome> {
+      const StudyTask c = make_collision(make_sphere(phi, p.radius_r1, p.cell, p.cut), p.v_m_s);
+      if (!task_done(c)) return std::nullopt;
       std::ifstream in(c.done_file);
       const auto j = nlohmann::json::parse(in, nullptr, false);
-      if (j.is_discarded() || !j.contains("f_gro")) { complete = false; continue; }
-      sum += j["f_gro"].get<double>();
-    }
-    if (!complete) return std::nullopt;
-    return sum / s_.samples;
+      if (j.is_discarded() || !j.contains("f_gro") || !j.contains("monomers")) return std::nullopt;
+      const double mass_g = j["monomers"]["body1"].get<double>() * m1;
+      return study::Outcome{std::log(mass_g) - study::kBounceSlope * std::log(p.v_m_s), j["f_gro"].get<double>() < f_threshold};
+    };
+    study::DesignOptions o;
+    o.precision = s_.search_precision;
+    o.batch = s_.search_batch;
+    o.budget = s_.search_budget;
+    const study::DesignPlan plan = study::plan_design(sp, o, result);
+    for (const auto& batch : plan.batches)
+      for (const auto& p : batch) collision(sphere(phi, p.radius_r1, p.cell, p.cut), p.v_m_s);
   }
 
   // Plans the whole study: its grid, or its search from the results so far.
@@ -225,7 +284,8 @@ class Planner {
       std::vector<std::size_t> spheres;
       for (double phi : s_.filling_factors)
         for (double R : s_.radii_r1.at(phi))
-          for (int k = 1; k <= s_.samples; ++k) spheres.push_back(sphere(phi, R, k));
+          for (int k = 1; k <= s_.samples; ++k)
+            for (int cut = 1; cut <= s_.cuts_per_cell; ++cut) spheres.push_back(sphere(phi, R, k, cut));
       for (std::size_t si : spheres)
         for (double v : s_.velocities_m_s) collision(si, v);
       return;
@@ -235,8 +295,12 @@ class Planner {
     study::SearchOptions so;
     so.f_threshold = s_.threshold;
     so.tolerance = s_.search_tolerance;
-    for (double phi : s_.filling_factors)
+    const bool designed = s_.search_precision > 0;
+    for (double phi : s_.filling_factors) {
+      if (designed) design(phi);
       for (double v : s_.velocities_m_s) {
+        // The design holds the velocities of the m_v1 fit; the others are bisected per column.
+        if (designed && v < s_.fit_v_max_m_s) continue;
         const std::vector<double>& ladder = s_.radii_r1.at(phi);
         std::map<double, double> known;
         while (const auto R = study::next_search_radius(ladder, known, so)) {
@@ -247,6 +311,7 @@ class Planner {
           known[*R] = *f;
         }
       }
+    }
   }
 
  private:
@@ -259,7 +324,7 @@ class Planner {
   TaskList& t_;
   std::size_t last_collision_ = 0;
   std::vector<std::size_t> bcca_of_, compress_of_;
-  std::map<std::tuple<double, double, int>, std::size_t> sphere_of_;
+  std::map<std::tuple<double, double, int, int>, std::size_t> sphere_of_;
 };
 
 }  // namespace

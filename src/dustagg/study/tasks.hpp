@@ -4,8 +4,9 @@
 // done when its final output exists (every stage writes atomically), so rerunning a study skips
 // what is finished.
 // A threshold search ([grid] mode = "search") is planned from the results so far: the finished
-// cells of each (phi, v) column and the next one its search asks for (study/search.hpp), so a
-// study is run in rounds until a plan has nothing left to do.
+// cells of each (phi, v) column and the next one its search asks for (study/search.hpp), or,
+// with search_precision, the batches its sequential design has placed (study/search_design.hpp),
+// so a study is run in rounds until a plan has nothing left to do.
 #include <string>
 #include <vector>
 
@@ -26,7 +27,8 @@ struct StudyTask {
   std::vector<std::size_t> deps;    // indices of tasks that must finish first
   // Grid coordinates (collisions and spheres), for collect and the report.
   double phi = 0, radius_r1 = 0, v_m_s = 0;
-  int sample = 0;
+  int sample = 0;  // the compressed cell (BCCA sample) k
+  int cut = 1;     // which of the cell's spheres ([grid] cuts_per_cell); 1 for every study before
   std::string variant;  // the study ([variants] name) whose task this is; "" for the baseline's
   // A threshold search's collision whose cell its column is waiting for: the radii of the
   // column's ladder above it, which the search may ask for next (the runner counts them as work

@@ -294,6 +294,8 @@ BootstrapResult bootstrap_thresholds(const std::vector<CellSamples>& cells, cons
       if (c.f_gro.size() != K)
         throw std::invalid_argument("bootstrap_thresholds: joint resampling needs the same number of samples in every cell (" +
                                     std::to_string(c.f_gro.size()) + " vs " + std::to_string(K) + ")");
+  if (bopt.cluster < 1 || (bopt.joint_samples && K % bopt.cluster != 0))
+    throw std::invalid_argument("bootstrap_thresholds: the samples of a cell are not whole clusters");
   BootstrapResult res;
   res.replicates = bopt.replicates;
   for (const PhiGroup& g : groups) res.phi.push_back(g.phi);
@@ -303,7 +305,9 @@ BootstrapResult bootstrap_thresholds(const std::vector<CellSamples>& cells, cons
   std::vector<double> f_mean(cells.size());
   for (int rep = 0; rep < bopt.replicates; ++rep) {
     if (bopt.joint_samples) {
-      const std::vector<std::size_t> draw = draw_ids(rng, K);
+      std::vector<std::size_t> draw;
+      for (std::size_t u : draw_ids(rng, K / bopt.cluster))
+        for (std::size_t c = 0; c < bopt.cluster; ++c) draw.push_back(u * bopt.cluster + c);
       for (std::size_t i = 0; i < cells.size(); ++i) f_mean[i] = resampled_mean(cells[i].f_gro, draw);
     } else {
       for (std::size_t i = 0; i < cells.size(); ++i)

@@ -166,6 +166,9 @@ struct BootstrapOptions {
   // aggregate at every v and, being one compression, at every phi); all cells must then have the
   // same number of samples. false: each cell resampled independently.
   bool joint_samples = true;
+  // With joint draws: consecutive entries of a cell's f_gro that are one unit (the cuts of one
+  // compressed cell, [grid] cuts_per_cell), drawn together; 1: every entry its own unit.
+  std::size_t cluster = 1;
   double lo_percentile = 16.0, hi_percentile = 84.0;
 };
 
