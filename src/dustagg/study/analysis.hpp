@@ -18,8 +18,8 @@ struct CollisionRecord {
 };
 
 // What a study spent outside its collisions, for precision per cost: particle-steps of the
-// sphere relaxations (measured) and of one cell's compression (estimated before it runs, as the
-// scheduler does: study/schedule.hpp), and the cost of one more run of the design's kind.
+// sphere relaxations and of one cell's compression (mean over the cells: from the compression
+// logs, the scheduler's estimate, study/schedule.hpp, for a compression not finished).
 struct StudyCosts {
   double spheres_particle_steps = 0;
   std::size_t spheres = 0;

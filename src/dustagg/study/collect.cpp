@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 #include <sqlite3.h>
 
+#include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -104,8 +106,24 @@ CollectReport collect_one(const StudySpec& spec, const std::vector<StudyTask>& t
   csv << "phi,radius_r1,v_m_per_s,sample,monomers_1,monomers_2,mass_g,f_gro,f_gro_footnote,outcome,energy_error_rel,"
          "compression_efficiency,transition_efficiency,stretching_dissipation_ratio,run_dir,cut\n";
   StudyCosts costs;
-  for (const StudyTask& t : tasks)
-    if (t.stage == Stage::Compress && costs.compression_per_cell == 0) costs.compression_per_cell = estimated_work(t, tasks);
+  // A compression's particle-steps from its log (the last row's step, times the BCCA's monomers);
+  // the scheduler's estimate where the log is not there yet.
+  double compress_steps = 0;
+  int compressions = 0;
+  for (const StudyTask& t : tasks) {
+    const auto* c = std::get_if<CompressRequest>(&t.request);
+    if (!c) continue;
+    double monomers = 0;
+    for (std::size_t d : t.deps)
+      if (const auto* b = std::get_if<BccaRequest>(&tasks[d].request)) monomers += static_cast<double>(b->monomers);
+    double steps = NAN;
+    std::ifstream log(c->output_prefix + ".csv");
+    for (std::string line; std::getline(log, line);)
+      if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0]))) steps = std::strtod(line.c_str(), nullptr);
+    compress_steps += std::isfinite(steps) ? monomers * steps : estimated_work(t, tasks);
+    ++compressions;
+  }
+  if (compressions > 0) costs.compression_per_cell = compress_steps / compressions;
   for (const StudyTask& t : tasks) {
     if (t.stage == Stage::Sphere && task_done(t)) {
       const AggregateFile f = read_aggregate_file(t.done_file);
