@@ -165,6 +165,7 @@ void print_collect(const CollectReport& r, const std::string& dir) {
                r.variant_missing, r.particle_steps_variants, (fs::path(dir) / "sensitivity.json").string(),
                (fs::path(dir) / "sensitivity.csv").string());
     fmt::print("{}", sensitivity_table(r.sensitivity));
+    for (const auto& [name, res] : r.variant_results) fmt::print("  variant {}:\n{}", name, precision_table(res));
   }
 }
 }  // namespace

@@ -218,6 +218,7 @@ CollectReport collect_study(const StudySpec& spec, const std::string& dir) {
     rep.variant_collisions += r.collisions;
     rep.variant_missing += r.missing;
     rep.particle_steps_variants += r.particle_steps;
+    rep.variant_results.emplace_back(v.name, r.results);
     studies.push_back(std::move(s));
   }
   SensitivityOptions so;

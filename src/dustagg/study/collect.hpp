@@ -4,6 +4,8 @@
 // analyses of docs/physics.md 8.1-8.4 as results.json; with [variants], the same per variant and the
 // sensitivity analysis (study/sensitivity.hpp).
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -23,6 +25,7 @@ struct CollectReport {
   std::size_t variant_collisions = 0, variant_missing = 0;
   double particle_steps_variants = 0;
   nlohmann::json sensitivity;
+  std::vector<std::pair<std::string, nlohmann::json>> variant_results;  // each variant's results.json, in order
 };
 
 CollectReport collect_study(const StudySpec& spec, const std::string& dir);
