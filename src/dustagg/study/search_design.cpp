@@ -1,7 +1,9 @@
 #include "dustagg/study/search_design.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <set>
 #include <tuple>
@@ -155,6 +157,8 @@ DesignPlan plan_design(const DesignSpace& space, const DesignOptions& opt, const
   std::set<SphereKey> spheres;
   std::map<int, int> on_cell;
   std::map<std::pair<int, int>, int> on_cut;
+  std::map<double, int> on_velocity;
+  for (double v : space.velocities) on_velocity[v] = 0;
   int planned = 0;
   for (int j = 0;; ++j) {
     int used = j - 2;  // the last batch whose outcomes inform batch j
@@ -182,9 +186,16 @@ DesignPlan plan_design(const DesignSpace& space, const DesignOptions& opt, const
       const double v0 = info.var_mu();
       long best = -1;
       double best_score = -INFINITY;
+      int fewest = INT32_MAX;
+      for (const auto& [v, n] : on_velocity) fewest = std::min(fewest, n);
+      // Only where every candidate of the least-run velocities is used up may another lead.
+      bool fewest_left = false;
+      for (std::size_t k = 0; k < candidates.size() && !fewest_left; ++k)
+        fewest_left = !planned_idx.count(k) && on_velocity[candidates[k].v_m_s] == fewest;
       for (std::size_t i = 0; i < candidates.size(); ++i) {
         if (planned_idx.count(i)) continue;
         const DesignPoint& c = candidates[i];
+        if (opt.balance_velocities && fewest_left && on_velocity[c.v_m_s] > fewest) continue;
         Info with = info;
         with.add(fit, space.x_of(c.radius_r1, c.v_m_s));
         const bool new_sphere = !spheres.count({c.radius_r1, c.cell, c.cut});
@@ -206,6 +217,7 @@ DesignPlan plan_design(const DesignSpace& space, const DesignOptions& opt, const
       spheres.insert({c.radius_r1, c.cell, c.cut});
       ++on_cell[c.cell];
       ++on_cut[{c.cell, c.cut}];
+      ++on_velocity[c.v_m_s];
       batch.push_back(c);
     }
     if (batch.empty()) { plan.settled = true; plan.why = "candidates"; break; }

@@ -54,6 +54,11 @@ struct DesignOptions {
   // The design's fit never takes the width below this (ln m): separable early data would
   // otherwise put all the information on one point. The widths measured: 0.1-1.1 (docs/sensitivity.md).
   double w_floor = 0.2;
+  // Keep the velocities' run counts within one of each other. The cheapest information is at the
+  // fastest velocity (at equal x a collision at 10 m/s costs half one at 7.96), and a design left
+  // to cost alone would measure m_crit at one velocity and carry it by the v^-4/3 law; the
+  // estimator is the joint fit over the velocities, so the design samples them alike.
+  bool balance_velocities = true;
   LogisticOptions logistic;  // the study's estimator for the stop
 };
 
