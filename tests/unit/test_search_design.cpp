@@ -159,6 +159,13 @@ TEST(SearchDesign, ReachesThePrecisionWhateverTheOrderOfResults) {
   // ends with the same collisions in the same batches.
   EXPECT_EQ(a.plan.batches, b.plan.batches);
   EXPECT_GT(b.plans, a.plans);
+  // Both velocities alike (within one run), and more than one cell.
+  std::map<double, int> per_v;
+  std::set<int> cells;
+  for (const auto& p : a.points) { ++per_v[p.v_m_s]; cells.insert(p.cell); }
+  ASSERT_EQ(per_v.size(), 2u);
+  EXPECT_LE(std::abs(per_v.begin()->second - per_v.rbegin()->second), 1);
+  EXPECT_EQ(cells.size(), 4u);
 }
 
 TEST(SearchDesign, BudgetAndCandidatesEndIt) {
@@ -238,6 +245,7 @@ std::vector<ClusteredOutcome> clustered(uint64_t seed, double tau, int cells, in
 TEST(RandomCell, RecoversABetweenCellScatterAndFindsNoneWhereThereIsNone) {
   const RandomCellFit with = fit_logistic_random_cell(clustered(5, 2.0, 40, 10));
   ASSERT_TRUE(with.ok);
+  std::printf("tau = 2: estimate %.2f [%.2f, %.2f], rho %.3f\n", with.tau, with.tau_lo, with.tau_hi, with.rho);
   EXPECT_EQ(with.cells, 40);
   EXPECT_GT(with.tau_lo, 0.8) << with.tau;  // the scatter is resolved from zero
   EXPECT_LT(with.tau_lo, 2.0);
