@@ -14,8 +14,11 @@ foreach(rel ${_py_sources} dustagg_io.py)
 endforeach()
 add_custom_target(dustagg_python ALL DEPENDS ${_py_outputs})
 
-# Debian's python3 (the one whose python3-numpy, -pandas, -matplotlib, -vtk9 the package uses).
-set(Python_EXECUTABLE /usr/bin/python3)
+# Debian's python3 (the one whose python3-numpy, -pandas, -matplotlib, -vtk9 the package uses),
+# unless the build is given one (python/setup.py gives the interpreter pip runs).
+if(NOT Python_EXECUTABLE)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 # The bindings link the core library into a shared module, so the core is compiled as

@@ -25,6 +25,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import dustagg_io  # noqa: E402
 import report_pictures  # noqa: E402
 import report_sensitivity  # noqa: E402
+from dustagg.report import page, viewer  # noqa: E402
 
 
 
@@ -101,36 +102,68 @@ def fig_coordination(d, out, study):
     return save(fig, out, "coordination.png"), table
 
 
-def fig_fgro_vs_v(db, out):
-    fig, ax = plt.subplots(figsize=(6, 4.2))
-    r = rows(db, "SELECT phi, radius_r1, f_gro FROM collisions")
+def fig_fgro(db, out):
+    """f_gro of each collision against what the study varies: impact velocity for the (phi, R)
+    whose outcomes vary most where the grid has several velocities; else (one velocity, as a
+    threshold search in mass) against aggregate mass, one line per phi. None when the study has
+    one velocity and one mass (nothing to draw a curve over)."""
+    r = rows(db, "SELECT phi, radius_r1, v_m_per_s, sample, mass_g, f_gro FROM collisions")
     if not r:
+        fig, ax = plt.subplots(figsize=(6, 4.2))
         note(ax, "no collisions collected")
-        return save(fig, out, "fgro_vs_v.png")
-    # Show the (phi, R) whose outcomes vary most (where sticking turns to bouncing); ties go to the
-    # largest phi and R.
-    groups = {}
-    for d in r:
-        groups.setdefault((d["phi"], d["radius_r1"]), []).append(d["f_gro"])
-    phi, R = max(groups, key=lambda k: (float(np.var(groups[k])), k[0], k[1]))
-    data = rows(db, "SELECT v_m_per_s, sample, f_gro FROM collisions WHERE phi=? AND radius_r1=? ORDER BY v_m_per_s", (phi, R))
-    vs = sorted({d["v_m_per_s"] for d in data})
-    for s in sorted({d["sample"] for d in data}):
-        pts = [(d["v_m_per_s"], d["f_gro"]) for d in data if d["sample"] == s]
-        ax.plot(*zip(*pts), "o", alpha=0.5, label=f"sample {s}")
-    ax.plot(vs, [np.mean([d["f_gro"] for d in data if d["v_m_per_s"] == v]) for v in vs], "k-", lw=2, label="mean")
+        return save(fig, out, "fgro.png"), "Growth efficiency: no collisions collected."
+    velocities = sorted({d["v_m_per_s"] for d in r})
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    if len(velocities) > 1:
+        # The (phi, R) whose outcomes vary most (where sticking turns to bouncing); ties go to the
+        # largest phi and R.
+        groups = {}
+        for d in r:
+            groups.setdefault((d["phi"], d["radius_r1"]), []).append(d["f_gro"])
+        phi, R = max(groups, key=lambda k: (float(np.var(groups[k])), k[0], k[1]))
+        data = sorted((d for d in r if d["phi"] == phi and d["radius_r1"] == R), key=lambda d: d["v_m_per_s"])
+        vs = sorted({d["v_m_per_s"] for d in data})
+        for smp in sorted({d["sample"] for d in data}):
+            pts = [(d["v_m_per_s"], d["f_gro"]) for d in data if d["sample"] == smp]
+            ax.plot(*zip(*pts), "o", alpha=0.5, label=f"sample {smp}")
+        ax.plot(vs, [np.mean([d["f_gro"] for d in data if d["v_m_per_s"] == v]) for v in vs], "k-", lw=2, label="mean")
+        ax.set_xscale("log")
+        ax.set_xlabel("impact velocity (m/s)")
+        ax.set_title(f"phi={phi}, R={R:g} r1")
+        caption = f"Growth efficiency against impact velocity for phi = {phi}, R = {R:g} r1: samples and mean."
+    else:
+        if len({d["mass_g"] for d in r}) < 2:
+            plt.close(fig)
+            return None, None
+        v = velocities[0]
+        for phi in sorted({d["phi"] for d in r}):
+            data = [d for d in r if d["phi"] == phi]
+            line = ax.plot([d["mass_g"] for d in data], [d["f_gro"] for d in data], "o", alpha=0.45,
+                           label=f"phi={phi}: collisions")[0]
+            masses = sorted({d["mass_g"] for d in data})
+            ax.plot(masses, [np.mean([d["f_gro"] for d in data if d["mass_g"] == m]) for m in masses], "-",
+                    color=line.get_color(), lw=2, label=f"phi={phi}: mean")
+        ax.set_xscale("log")
+        ax.set_xlabel("aggregate mass (g)")
+        ax.set_title(f"v = {v:.4g} m/s (the study's one velocity)")
+        caption = (f"Growth efficiency against aggregate mass at the study's one impact velocity, {v:.4g} m/s: "
+                   "each collision and the mean per mass, one colour per filling factor.")
     ax.axhline(0.5, color="r", ls="--", lw=1)
-    ax.set_xscale("log")
-    ax.set_xlabel("impact velocity (m/s)")
     ax.set_ylabel("growth efficiency f_gro")
-    ax.set_title(f"phi={phi}, R={R:g} r1")
     ax.legend(fontsize=8)
-    return save(fig, out, "fgro_vs_v.png")
+    return save(fig, out, "fgro.png"), caption
 
 
 def fig_maps(results, out):
+    """Mean f_gro over (v, m) per phi, with the threshold and the fit; a study of one velocity
+    gets lines of mean f_gro against mass instead (a map of one column shows nothing a line
+    does not), and one of one mass lines against velocity."""
     per = results.get("per_phi", [])
     means = results.get("mean_growth_efficiency", [])
+    velocities = {m["v_m_per_s"] for m in means}
+    masses = {m["mass_g"] for m in means}
+    if per and (len(velocities) == 1 or len(masses) == 1):
+        return fig_mean_lines(results, out, over_mass=len(velocities) == 1)
     n = max(1, len(per))
     fig, axes = plt.subplots(1, n, figsize=(5.2 * n, 4.3), squeeze=False)
     for ax, pa in zip(axes[0], per):
@@ -168,10 +201,48 @@ def fig_maps(results, out):
         fig.colorbar(sc, ax=ax, label="mean f_gro")
     if not per:
         note(axes[0][0], "no collisions collected")
-    return save(fig, out, "fgro_maps.png")
+    return (save(fig, out, "fgro_maps.png"),
+            "Mean growth efficiency over (v, m) with the threshold m_crit and the fixed-slope fit.")
+
+
+def fig_mean_lines(results, out, over_mass):
+    """Mean f_gro against mass (the study's one velocity) or velocity (its one mass), one line
+    per phi, with the threshold f_gro = 0.5 and the m_crit found at it."""
+    means = results.get("mean_growth_efficiency", [])
+    if len({m["mass_g"] for m in means}) < 2 and len({m["v_m_per_s"] for m in means}) < 2:
+        return None, None
+    fig, ax = plt.subplots(figsize=(6.5, 4.4))
+    x_key, fixed_key = ("mass_g", "v_m_per_s") if over_mass else ("v_m_per_s", "mass_g")
+    for pa in results["per_phi"]:
+        pts = sorted((m[x_key], m["f_gro_mean"]) for m in means if m["phi"] == pa["phi"])
+        if not pts:
+            continue
+        line = ax.plot(*zip(*pts), "s-", label=f"phi={pa['phi']}")[0]
+        if over_mass:
+            for t in pa["thresholds"]:
+                if t["m_crit_g"]:
+                    ax.axvline(t["m_crit_g"], color=line.get_color(), ls=":", lw=1.2)
+                    ax.annotate(f"m_crit = {t['m_crit_g']:.3g} g", (t["m_crit_g"], 0.5), xytext=(4, 6),
+                                textcoords="offset points", fontsize=8, color=line.get_color())
+    fixed = means[0][fixed_key]
+    ax.axhline(0.5, color="r", ls="--", lw=1)
+    ax.set_xscale("log")
+    ax.set_xlabel("aggregate mass (g)" if over_mass else "impact velocity (m/s)")
+    ax.set_ylabel("mean growth efficiency f_gro")
+    what = f"v = {fixed:.4g} m/s" if over_mass else f"m = {fixed:.4g} g"
+    ax.set_title(f"mean f_gro at the study's one {'velocity' if over_mass else 'mass'}, {what}", fontsize=10)
+    ax.legend(fontsize=8)
+    caption = ("Mean growth efficiency against aggregate mass at the study's one velocity, with the threshold "
+               "f_gro = 0.5 and the m_crit found at it (dotted)." if over_mass else
+               "Mean growth efficiency against impact velocity at the study's one mass.")
+    return save(fig, out, "fgro_maps.png"), caption
 
 
 def fig_mv1(results, out):
+    # Against phi and P_comp: a study of one filling factor has one point (its value is in the
+    # table), so no figure.
+    if len(results.get("per_phi", [])) < 2:
+        return None
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
     pts = [(pa["phi"], pa["P_comp_Pa"], pa["fit"]["m_v1_g"]) for pa in results.get("per_phi", []) if pa["fit"]["m_v1_g"]]
     bounds = [(pa["phi"], pa["P_comp_Pa"], pa["fit"]["m_v1_lower_g"]) for pa in results.get("per_phi", [])
@@ -318,14 +389,20 @@ def fig_efficiencies(db, out):
                  "AVG(stretching_dissipation_ratio) s FROM collisions WHERE phi=? AND radius_r1=? GROUP BY v_m_per_s "
                  "ORDER BY v_m_per_s", (phi, R))
     v = [x["v_m_per_s"] for x in d]
-    ax.plot(v, [x["c"] for x in d], "o-", label="compression  Delta U_max / K_ini")
-    ax.plot(v, [x["t"] for x in d], "s-", label="transition  K_pull,max / Delta U_max")
-    ax.plot(v, [x["s"] for x in d], "^-", label="stretching  E_dis,pull / Delta U_max")
-    ax.set_xscale("log")
-    ax.set_xlabel("impact velocity (m/s)")
+    labels = ["compression  Delta U_max / K_ini", "transition  K_pull,max / Delta U_max", "stretching  E_dis,pull / Delta U_max"]
+    if len(v) > 1:
+        for key, marker, lab in zip("cts", "os^", labels):
+            ax.plot(v, [x[key] for x in d], marker + "-", label=lab)
+        ax.set_xscale("log")
+        ax.set_xlabel("impact velocity (m/s)")
+        ax.legend(fontsize=8)
+        ax.set_title(f"Energy conversion, phi={phi}, R={R:g} r1")
+    else:
+        # One velocity: the three ratios side by side, not three points over a velocity axis.
+        ax.bar(range(3), [d[0][key] or 0 for key in "cts"], color=["tab:blue", "tab:orange", "tab:green"])
+        ax.set_xticks(range(3), [lab.split("  ")[0] for lab in labels])
+        ax.set_title(f"Energy conversion, phi={phi}, R={R:g} r1, v={v[0]:.4g} m/s (mean over samples)", fontsize=9)
     ax.set_ylabel("ratio")
-    ax.set_title(f"Energy conversion, phi={phi}, R={R:g} r1")
-    ax.legend(fontsize=8)
     return save(fig, out, "efficiencies.png")
 
 
@@ -361,6 +438,23 @@ def fig_disk(out, bound_only=False):
     return save(fig, out, "disk.png"), d
 
 
+def collision_3d(d, out):
+    """The page's 3-D view of one collision of the study (dustagg/report/viewer.py): a run of
+    the pictures' (phi, R) that bounced where one did, else its fastest."""
+    key, runs = report_pictures.showcase_runs(d)
+    if not runs:
+        return "<h2>One collision in 3-D</h2><p>No collisions collected: nothing to show.</p>"
+    v, outcome, run = next((r for r in runs if r[1] == "bounce"), runs[-1])
+    title = f"phi = {key[0]}, R = {key[1]:g} r1, v = {v:.4g} m/s, sample 1 ({outcome})"
+    head = f"<h2>One collision in 3-D: {html.escape(title)}</h2>"
+    try:
+        view = viewer.write(out, run, title)
+    except viewer.ViewerUnavailable as e:
+        return head + f"<p>No 3-D view: {html.escape(str(e))}.</p>"
+    return (head + f"<p>Run {html.escape(os.path.relpath(run.path, d))}: its snapshots, with a time slider; drag to "
+            "turn it, scroll to zoom; colour by body or by the energy each monomer's contacts dissipated.</p>" + view)
+
+
 def main(argv):
     d = argv[1]
     out = os.path.join(d, "report")
@@ -373,12 +467,12 @@ def main(argv):
     figs = []
     name, coord = fig_coordination(d, out, study)
     figs.append((name, "Coordination-number histograms of the relaxed spheres and a cross-section coloured by coordination."))
-    figs.append((fig_fgro_vs_v(db, out), "Growth efficiency against impact velocity for one (phi, R): samples and mean."))
-    figs.append((fig_maps(results, out), "Mean growth efficiency over (v, m) with the threshold m_crit and the fixed-slope fit."))
+    figs.append(fig_fgro(db, out))
+    figs.append(fig_maps(results, out))
     figs.append((fig_mv1(results, out), "m_v1 against filling factor and against compressive strength P_comp."))
     figs.append((fig_pressure(d, out), "Compression: virial pressure against P_comp(phi) of Tatsuuma et al. (2023)."))
     figs.append((fig_energy(db, out), "Energy time series of chosen collisions: delta_agg, K_agg, Delta U, dissipation by channel, U_bind."))
-    figs.append((fig_efficiencies(db, out), "Conversion efficiencies against velocity (compression, transition, stretching)."))
+    figs.append((fig_efficiencies(db, out), "Conversion efficiencies (compression, transition, stretching)."))
     bound_only = not results.get("m_v1_g") and bool(results.get("m_v1_lower_g"))
     name, disk = fig_disk(out, bound_only)
     figs.append((name, "Disk application: collision velocity of equal-sized aggregates against v_bounce(R)."))
@@ -391,22 +485,26 @@ def main(argv):
     pictures = report_pictures.all_pictures(d, out, study, results)
     runs = rows(db, "SELECT COUNT(*) n, SUM(outcome='stick') s, SUM(outcome='bounce') b, SUM(outcome='fragment') f, "
                     "MAX(energy_error_rel) e FROM collisions")[0]
-    h = [f"<html><head><meta charset='utf-8'><title>dustagg study {html.escape(study['name'])}</title>",
+    num = page.number
+    h = [f"<!DOCTYPE html><html><head><meta charset='utf-8'><title>dustagg study {html.escape(study['name'])}</title>",
          "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}td,th{border:1px solid #ccc;padding:3px 8px}"
-         "table{border-collapse:collapse}img{max-width:100%}figure{margin:1em 0 2em}figcaption{font-size:90%;color:#333}</style></head><body>",
+         "table{border-collapse:collapse}img{max-width:100%}figure{margin:1em 0 2em}figcaption{font-size:90%;color:#333}"
+         "table.code th{text-align:left;font-weight:normal;color:#555}.viewer{border:1px solid #ccc}"
+         ".dv-controls{padding:6px;display:flex;gap:12px;align-items:center;flex-wrap:wrap;font-size:90%}"
+         ".dv-controls input[type=range]{flex:1;min-width:200px}</style></head><body>",
          f"<h1>Study {html.escape(study['name'])}</h1>",
          f"<p>{runs['n']} collisions: {runs['s']} stick, {runs['b']} bounce, {runs['f']} fragment; worst energy error "
-         f"{(runs['e'] or 0):.2e} of K_ini. Code {html.escape(json.dumps(results.get('code')))}.</p>",
+         f"{num(runs['e'] or 0.0, 2)} of K_ini.</p>",
+         "<details open><summary>Code</summary>" + page.code_table(results.get("code")) + "</details>",
          "<h2>Thresholds and fits</h2><table><tr><th>phi</th><th>P_comp (Pa)</th><th>m_v1 (g)</th><th>sigma_log (dex)</th>"
          "<th>thresholds found</th></tr>"]
     for pa in results.get("per_phi", []):
         nth = sum(1 for t in pa["thresholds"] if t["m_crit_g"])
         m1 = pa["fit"]["m_v1_g"]
         lo = pa["fit"].get("m_v1_lower_g")
-        m1_text = "%.3e" % m1 if m1 else ("&gt; %.3e (lower bound: all stick)" % lo if lo else "none in grid")
-        h.append(f"<tr><td>{pa['phi']}</td><td>{pa['P_comp_Pa']:.3e}</td><td>{m1_text}</td>"
-                 f"<td>{pa['fit']['sigma_log_dex'] if pa['fit']['sigma_log_dex'] is not None else '-'}</td>"
-                 f"<td>{nth}/{len(pa['thresholds'])}</td></tr>")
+        m1_text = num(m1) if m1 else (f"&gt; {num(lo)} (lower bound: all stick)" if lo else "none in grid")
+        h.append(f"<tr><td>{num(pa['phi'])}</td><td>{num(pa['P_comp_Pa'])}</td><td>{m1_text}</td>"
+                 f"<td>{num(pa['fit']['sigma_log_dex'], 2)}</td><td>{nth}/{len(pa['thresholds'])}</td></tr>")
     h.append("</table>")
     if sensitivity:
         h.append("<h2>Sensitivity to the model's choices (docs/sensitivity.md)</h2>")
@@ -427,13 +525,16 @@ def main(argv):
                      "largest sticking mass; v_bounce and R_max below are lower bounds.</p>")
         h.append("<table><tr><th>phi</th><th>R_max (um)</th><th>v_imp(R_max) (m/s)</th></tr>")
         for e in disk.get("results", []):
-            h.append(f"<tr><td>{e.get('phi')}</td><td>{e.get('R_max_um')}</td><td>{e.get('v_imp_at_R_max_m_s')}</td></tr>")
+            h.append(f"<tr><td>{num(e.get('phi'))}</td><td>{num(e.get('R_max_um'))}</td><td>{num(e.get('v_imp_at_R_max_m_s'))}</td></tr>")
         h.append("</table>")
+    h.append(collision_3d(d, out))
     for name, cap in figs:
-        h.append(f"<h2>{html.escape(cap)}</h2><img src='report/{name}' alt='{html.escape(cap)}'>")
+        if name:
+            h.append(f"<h2>{html.escape(cap)}</h2><img src='report/{name}' alt='{html.escape(cap)}'>")
     h.append("<h2>Pictures of the collisions and the spheres</h2>")
     for name, cap in pictures:
-        h.append(f"<figure><img src='report/{name}' alt='{html.escape(cap)}'><figcaption>{html.escape(cap)}</figcaption></figure>")
+        if name:
+            h.append(f"<figure><img src='report/{name}' alt='{html.escape(cap)}'><figcaption>{html.escape(cap)}</figcaption></figure>")
     h.append("</body></html>")
     index = os.path.join(d, "index.html")
     tmp = index + ".tmp"

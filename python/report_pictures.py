@@ -172,6 +172,9 @@ def z_mean(agg):
 
 def fig_mv1_pcomp(d, out, results):
     name = "m_v1_vs_P_comp.png"
+    if len(results.get("per_phi", [])) < 2:
+        # One filling factor is one point against P_comp: its m_v1 is in the page's table.
+        return None, None
     fig, ax = plt.subplots(figsize=(6.5, 4.6))
     said = figures.mv1_vs_pcomp(ax, results)
     fig.tight_layout()

@@ -33,7 +33,9 @@ def test_report_has_the_pictures(study):
     dustagg.run("report", study.path, progress=False)
     with open(os.path.join(study.path, "index.html")) as f:
         page = f.read()
-    for name in ("snapshots", "snapshot_views", "dissipation_channels", "dissipation_pull", "bcca_vs_cpe", "m_v1_vs_P_comp"):
+    # tiny.toml has one filling factor: no m_v1 against P_comp (one point), its value is in the table.
+    assert not os.path.exists(os.path.join(study.path, "report", "m_v1_vs_P_comp.png"))
+    for name in ("snapshots", "snapshot_views", "dissipation_channels", "dissipation_pull", "bcca_vs_cpe"):
         p = os.path.join(study.path, "report", name + ".png")
         assert os.path.getsize(p) > 20000, name
         caption = re.search(rf"<img src='report/{name}.png'[^>]*><figcaption>(.*?)</figcaption>", page, flags=re.S)

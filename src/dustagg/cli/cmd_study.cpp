@@ -298,8 +298,10 @@ void add_study_command(CLI::App& app) {
     so.cpus = sa->cpus;
     so.device = slurm_device->name;
     so.program = self_executable();
-    so.study_file = fs::absolute(sa->file).string();
-    const std::string submit = write_slurm_scripts(spec, fs::absolute(sa->dir).string(), so);
+    const std::string dir = fs::absolute(sa->dir).string();
+    // The tasks read the directory's copy (prepare_directory wrote it), not the original file.
+    so.study_file = recorded_study_file(dir);
+    const std::string submit = write_slurm_scripts(spec, dir, so);
     fmt::print("wrote {}; submit with: bash {}\n", submit, submit);
   });
 

@@ -37,6 +37,17 @@ std::string write_slurm_scripts(const StudySpec& spec, const std::string& dir, c
     submit += fmt::format("id=$(sbatch --parsable ${{prev:+--dependency=afterok:$prev}} {}.sbatch)\necho \"{}: job $id ({} tasks)\"\nprev=$id\n",
                           name, name, n);
   }
+  // After the last stage, one job collects the results and writes the report, as `study run`
+  // collects when its tasks are done (the report's figures need python3-matplotlib on the node;
+  // the collected results do not).
+  std::string collect = fmt::format(
+      "#!/usr/bin/env bash\n#SBATCH --job-name=dustagg-{}-collect\n#SBATCH --cpus-per-task=1\n#SBATCH --time={}\n"
+      "#SBATCH --output={}/logs/slurm-collect.out\n",
+      spec.name, opt.time, dir);
+  if (!opt.partition.empty()) collect += "#SBATCH --partition=" + opt.partition + "\n";
+  collect += fmt::format("set -e\n\"{}\" study collect \"{}\"\n\"{}\" report \"{}\"\n", opt.program, dir, opt.program, dir);
+  write_text_atomically((sdir / "collect.sbatch").string(), collect);
+  submit += "id=$(sbatch --parsable ${prev:+--dependency=afterok:$prev} collect.sbatch)\necho \"collect and report: job $id\"\n";
   const std::string spath = (sdir / "submit.sh").string();
   write_text_atomically(spath, submit);
   ::chmod(spath.c_str(), 0755);

@@ -16,7 +16,10 @@ struct SlurmOptions {
   std::string device = "cpu";
 };
 
-// Writes DIR/slurm/<stage>.sbatch and DIR/slurm/submit.sh; returns the path of submit.sh.
+// Writes DIR/slurm/<stage>.sbatch, DIR/slurm/collect.sbatch (the collect and report job after the
+// last stage) and DIR/slurm/submit.sh; returns the path of submit.sh. opt.study_file is the study
+// directory's own copy (DIR/study.toml), so that editing or moving the original does not change a
+// submitted study.
 std::string write_slurm_scripts(const StudySpec& spec, const std::string& dir, const SlurmOptions& opt);
 
 }  // namespace dustagg
