@@ -3,7 +3,12 @@ DEB_PACKAGES := build-essential cmake pkg-config git libcli11-dev libtomlplusplu
                 libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin \
                 python3 python3-numpy python3-matplotlib \
                 libxxhash-dev zlib1g-dev python3-xxhash python3-vtk9 python3-dev pybind11-dev python3-pandas python3-pytest \
-                xvfb xauth util-linux
+                xvfb xauth util-linux chromium
+# The report's 3-D view (python/dustagg/report/web): three.js, esbuild (bundles it into one script
+# that works from file://) and playwright-core (the browser test drives Debian's chromium), from npm.
+WEB := python/dustagg/report/web
+# Only for the validation tests (`make validation`): a one-node Slurm cluster (tests/validation/slurm_cluster.sh).
+VALIDATION_PACKAGES := slurm-wlm munge
 # Only for the coverage-guided fuzzing of the readers (`make fuzz`), not for `make test`.
 FUZZ_PACKAGES := clang libclang-rt-14-dev libomp-dev
 FUZZ_SECONDS ?= 600
@@ -14,8 +19,12 @@ JOBS ?= 2
 
 all: build
 
-deps:
+deps: $(WEB)/dist/dustagg-viewer.js
 	@./tools/ensure_deps.sh $(DEB_PACKAGES)
+
+$(WEB)/dist/dustagg-viewer.js: $(WEB)/package-lock.json $(WEB)/src/viewer.js
+	@command -v npm >/dev/null || ./tools/ensure_deps.sh nodejs npm
+	@cd $(WEB) && npm ci --no-audit --no-fund --loglevel=error && npm run --silent build >/dev/null
 
 build: deps
 	@cmake --preset release >/dev/null
@@ -31,6 +40,7 @@ bench: build
 	@$(BIN) bench --threads 2
 
 validation: build
+	@./tools/ensure_deps.sh $(VALIDATION_PACKAGES)
 	@ctest --test-dir build -L validation --output-on-failure
 
 fuzz: deps

@@ -4,7 +4,7 @@
 # python/, and the pybind11 bindings of the collision (dustagg/_core) built beside them.
 set(DUSTAGG_PYTHON_OUT ${CMAKE_BINARY_DIR}/python)
 file(GLOB _py_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
-     ${CMAKE_CURRENT_SOURCE_DIR}/dustagg/*.py)
+     ${CMAKE_CURRENT_SOURCE_DIR}/dustagg/*.py ${CMAKE_CURRENT_SOURCE_DIR}/dustagg/report/*.py)
 set(_py_outputs "")
 foreach(rel ${_py_sources} dustagg_io.py)
   add_custom_command(OUTPUT ${DUSTAGG_PYTHON_OUT}/${rel}

@@ -58,7 +58,8 @@ setup(
     version=project_version(),
     packages=["dustagg", "dustagg.report"],
     py_modules=["dustagg_io"],
-    package_data={"dustagg.report": ["web/dist/*.js", "web/*.json"]},
+    # The 3-D view's script, built by `make deps` (npm in python/dustagg/report/web).
+    package_data={"dustagg.report": ["web/dist/*.js"]},
     ext_modules=[Extension("dustagg._core", sources=[])],
     cmdclass={"build_ext": CMakeBuild},
     zip_safe=False,

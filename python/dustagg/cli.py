@@ -6,6 +6,7 @@ as it goes (stderr is passed through), and returns what the command wrote (an Ag
 a Study). A failing command raises DustaggError with the program's one-line error.
 """
 import os
+import shutil
 import subprocess
 import sys
 
@@ -17,7 +18,8 @@ class DustaggError(RuntimeError):
 
 
 def binary():
-    """The dustagg program: $DUSTAGG_BIN, else the one of the build this package was put in."""
+    """The dustagg program: $DUSTAGG_BIN, else the one of the build this package was put in, else
+    `dustagg` on the PATH (a package installed by pip has no build beside it)."""
     if os.environ.get("DUSTAGG_BIN"):
         return os.environ["DUSTAGG_BIN"]
     here = os.path.dirname(os.path.abspath(__file__))
@@ -26,7 +28,10 @@ def binary():
         p = os.path.normpath(os.path.join(here, *rel))
         if os.access(p, os.X_OK):
             return p
-    raise DustaggError("the dustagg program was not found: build it (make build) or set DUSTAGG_BIN")
+    found = shutil.which("dustagg")
+    if found:
+        return found
+    raise DustaggError("the dustagg program was not found: build it (make build), put it on the PATH or set DUSTAGG_BIN")
 
 
 def _options(kw):
