@@ -132,7 +132,7 @@ def fig_fgro(db, out):
         ax.set_title(f"phi={phi}, R={R:g} r1")
         caption = f"Growth efficiency against impact velocity for phi = {phi}, R = {R:g} r1: samples and mean."
     else:
-        if len({d["mass_g"] for d in r}) < 2:
+        if len({(d["phi"], d["radius_r1"]) for d in r}) < 2:
             plt.close(fig)
             return None, None
         v = velocities[0]
@@ -140,14 +140,16 @@ def fig_fgro(db, out):
             data = [d for d in r if d["phi"] == phi]
             line = ax.plot([d["mass_g"] for d in data], [d["f_gro"] for d in data], "o", alpha=0.45,
                            label=f"phi={phi}: collisions")[0]
-            masses = sorted({d["mass_g"] for d in data})
-            ax.plot(masses, [np.mean([d["f_gro"] for d in data if d["mass_g"] == m]) for m in masses], "-",
-                    color=line.get_color(), lw=2, label=f"phi={phi}: mean")
+            # The samples of one radius differ a little in mass: the mean is taken per radius.
+            radii = sorted({d["radius_r1"] for d in data})
+            per_r = [[d for d in data if d["radius_r1"] == R] for R in radii]
+            ax.plot([np.mean([d["mass_g"] for d in g]) for g in per_r], [np.mean([d["f_gro"] for d in g]) for g in per_r],
+                    "-", color=line.get_color(), lw=2, label=f"phi={phi}: mean per radius")
         ax.set_xscale("log")
         ax.set_xlabel("aggregate mass (g)")
         ax.set_title(f"v = {v:.4g} m/s (the study's one velocity)")
         caption = (f"Growth efficiency against aggregate mass at the study's one impact velocity, {v:.4g} m/s: "
-                   "each collision and the mean per mass, one colour per filling factor.")
+                   "each collision and the mean per radius, one colour per filling factor.")
     ax.axhline(0.5, color="r", ls="--", lw=1)
     ax.set_ylabel("growth efficiency f_gro")
     ax.legend(fontsize=8)
