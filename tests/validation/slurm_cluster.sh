@@ -25,7 +25,7 @@ mkdir -m 700 "$w/munge"
 dd if=/dev/urandom of="$w/munge/key" bs=1024 count=1 status=none
 chmod 400 "$w/munge/key"
 munged --force --key-file="$w/munge/key" --socket="$w/munge/sock" --pid-file="$w/munge/pid" \
-       --log-file="$w/munge/log" --seed-file="$w/munge/seed" --foreground &
+       --log-file="$w/munge/log" --seed-file="$w/munge/seed" --foreground >"$w/munged.out" 2>&1 &
 pids+=($!)
 
 ports=$(/usr/bin/python3 -c 'import socket
@@ -64,10 +64,10 @@ NodeName=$host CPUs=$(nproc) State=UNKNOWN
 PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF=$w/slurm.conf
-# The munge socket for the client commands too (they read AuthInfo from SLURM_CONF).
-slurmctld -D -c -f "$SLURM_CONF" &
+# (The client commands below find the munge socket through SLURM_CONF's AuthInfo.)
+slurmctld -D -c -f "$SLURM_CONF" >"$w/slurmctld.out" 2>&1 &
 pids+=($!)
-slurmd -D -f "$SLURM_CONF" &
+slurmd -D -f "$SLURM_CONF" >"$w/slurmd.out" 2>&1 &
 pids+=($!)
 # Up when the node answers idle (sinfo waits on the controller; bounded, no fixed sleep).
 for _ in $(seq 300); do
@@ -94,11 +94,13 @@ for st in bcca compress sphere collide; do
 done
 grep -q "collected 8 collisions (0 missing)" "$w/sl/logs/slurm-collect.out" || fail "collect job: $(tail -3 "$w/sl/logs/slurm-collect.out")"
 [[ -s $w/sl/index.html && -s $w/sl/report/collision_3d.js ]] || fail "the collect job wrote no report: $(tail -3 "$w/sl/logs/slurm-collect.out")"
+# (Slurm opens a task's output when the task starts: its birth time; its last write is the end.)
 prev_end=0
 for st in bcca compress sphere collide; do
-  first=$(stat -c %W "$w/sl/logs/slurm-$st-"*.out | sort -n | head -1)
-  last=$(stat -c %Y "$w/sl/logs/slurm-$st-"*.out | sort -n | tail -1)
-  (( first >= prev_end )) || fail "the $st array started before the previous stage had finished"
+  first=$(stat -c %.9W "$w/sl/logs/slurm-$st-"*.out | sort -g | head -1)
+  last=$(stat -c %.9Y "$w/sl/logs/slurm-$st-"*.out | sort -g | tail -1)
+  awk -v a="$first" -v b="$prev_end" 'BEGIN { exit !(a > 0 && a >= b) }' \
+    || fail "the $st array started ($first) before the previous stage had finished ($prev_end)"
   prev_end=$last
 done
 

@@ -20,6 +20,9 @@ BUNDLE = os.path.join(WEB, "dist", "dustagg-viewer.js")
 DATA_NAME = "collision_3d.js"
 BUNDLE_NAME = "dustagg-viewer.js"
 MAX_FRAMES = 60
+# Positions of all frames together, in monomer-frames: about 16 bytes each in the page's data
+# (some 30 MB at most, which a browser parses in seconds); a large run gets fewer frames.
+MAX_MONOMER_FRAMES = 2_000_000
 # Per-monomer energy dissipated up to the snapshot's time, when the snapshots carry it (the
 # first name found is used); otherwise the run's final per-monomer dissipation colours every frame.
 SNAPSHOT_DISSIPATION = ("dis_total_J", "E_dis_J", "dissipated_J")
@@ -60,13 +63,14 @@ def _final_dissipation(run, ids):
 def collision_data(run, title):
     """The viewer's data for `run` (a files.Run) as a dict."""
     times = run.snapshot_times()
-    names = chosen_frames(times)
-    if not names:
+    if not times:
         raise ValueError(f"{run.path}: no snapshots")
     r1 = files.read_summary(run.path)["material"]["r1_m"]
+    first_name = min(times, key=times.get)
+    n = len(run.snapshot(first_name))
+    names = chosen_frames(times, max(len(LABELS), min(MAX_FRAMES, MAX_MONOMER_FRAMES // max(1, n))))
     snaps = [run.snapshot(k) for k in names]
     first = snaps[0]
-    n = len(first)
     centre = first.points.mean(axis=0)
     ids = first["id"] if "id" in first.arrays else np.arange(n)
     data = {"title": title, "run": run.path, "n": n, "body": _b64(first.body, np.uint8), "frames": []}
