@@ -451,7 +451,8 @@ def collision_3d(d, out):
     head = f"<h2>One collision in 3-D: {html.escape(title)}</h2>"
     try:
         view = viewer.write(out, run, title)
-    except viewer.ViewerUnavailable as e:
+    except (viewer.ViewerUnavailable, ValueError, OSError) as e:
+        # (ValueError: snapshots the reader cannot read, e.g. --encoding zlib.)
         return head + f"<p>No 3-D view: {html.escape(str(e))}.</p>"
     return (head + f"<p>Run {html.escape(os.path.relpath(run.path, d))}: its snapshots, with a time slider; drag to "
             "turn it, scroll to zoom; colour by body or by the energy each monomer's contacts dissipated.</p>" + view)

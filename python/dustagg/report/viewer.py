@@ -23,9 +23,9 @@ MAX_FRAMES = 60
 # Positions of all frames together, in monomer-frames: about 16 bytes each in the page's data
 # (some 30 MB at most, which a browser parses in seconds); a large run gets fewer frames.
 MAX_MONOMER_FRAMES = 2_000_000
-# Per-monomer energy dissipated up to the snapshot's time, when the snapshots carry it (the
-# first name found is used); otherwise the run's final per-monomer dissipation colours every frame.
-SNAPSHOT_DISSIPATION = ("dis_total_J", "E_dis_J", "dissipated_J")
+# The per-monomer energy dissipated up to the snapshot's time, where the snapshots carry it (a
+# point array); otherwise the run's final per-monomer dissipation colours every frame.
+SNAPSHOT_DISSIPATION = "dis_total_J"
 LABELS = {"initial": "initial", "max_compression": "maximum compression", "final": "final"}
 
 
@@ -82,9 +82,8 @@ def collision_data(run, title):
             raise ValueError(f"{s.path}: {len(s)} monomers, the first snapshot has {n}")
         frame = {"name": k, "label": LABELS.get(k, k.replace("_", " ")), "t_s": times[k],
                  "positions": _b64((s.points - centre) / r1, np.float32)}
-        field = next((f for f in SNAPSHOT_DISSIPATION if f in s.arrays), None)
-        if field:
-            frame["dissipation"] = _b64(s[field], np.float32)
+        if SNAPSHOT_DISSIPATION in s.arrays:
+            frame["dissipation"] = _b64(s[SNAPSHOT_DISSIPATION], np.float32)
         data["frames"].append(frame)
     if not any("dissipation" in f for f in data["frames"]):
         final = _final_dissipation(run, ids)
