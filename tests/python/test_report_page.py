@@ -1,6 +1,8 @@
 """The report's rules for numbers, the code record's table and the 3-D view's choice of frames."""
 import base64
 import json
+import os
+import subprocess
 
 import numpy as np
 import pytest
@@ -72,3 +74,23 @@ def test_viewer_data_per_snapshot(tmp_path):
     assert np.allclose(x[:, 0], [-2, -0.5, 0.5, 2], atol=1e-6)   # centred on the initial centre, in r1
     assert np.allclose(decode(d["frames"][2]["dissipation"]), [2e-18, 2e-18, 1e-18, 5e-18])
     assert list(np.frombuffer(base64.b64decode(d["body"]), dtype=np.uint8)) == [1, 1, 2, 2]
+
+
+def test_viewer_colours_each_snapshot_by_its_own_dissipation(tmp_path):
+    """In the browser (tests/python/test_study.py has the study's page): snapshots that carry
+    dis_total_J are coloured by it, the legend says "dissipated so far"."""
+    import matplotlib.image
+    run = _fake_run(tmp_path / "run", [("initial", 0.0, [-3e-7, -1e-7, 1e-7, 3e-7], [0, 0, 0, 0]),
+                                       ("final", 4e-8, [-2.5e-7, -1e-7, 1e-7, 2.5e-7], [2e-18, 2e-18, 1e-18, 5e-18])])
+    (tmp_path / "report").mkdir()
+    view = viewer.write(str(tmp_path / "report"), run, "fake")
+    (tmp_path / "index.html").write_text(f"<!DOCTYPE html><html><body>{view}</body></html>")
+    script = os.path.join(os.environ["DUSTAGG_SOURCE_DIR"], "python", "dustagg", "report", "web", "test", "screenshots.mjs")
+    p = subprocess.run(["node", script, str(tmp_path / "index.html"), str(tmp_path)], capture_output=True, text=True,
+                       timeout=240)
+    assert p.returncode == 0, p.stderr[-2000:]
+    res = json.loads(p.stdout.strip().splitlines()[-1])
+    assert res["errors"] == [] and res["frames"] == 2, res
+    assert res["legend"].startswith("energy dissipated so far: 5.0e-21 J (light) to 5.0e-18 J"), res["legend"]
+    last, heat = (matplotlib.image.imread(res["shots"][k])[..., :3] for k in ("last", "dissipation"))
+    assert float((abs(last - heat).max(axis=-1) > 0.1).mean()) > 0.005

@@ -105,8 +105,10 @@ function build(root, data) {
   let frame = 0;
   let colourBy = "body";
 
+  // A snapshot without its own field (e.g. one written before the field existed) shows none.
+  const none = new Float32Array(n);
   function dissipationOf(k) {
-    return frames[k].dissipation || finalDissipation;
+    return frames[k].dissipation || finalDissipation || none;
   }
   const vmax = (() => {
     let v = 0;
@@ -138,7 +140,7 @@ function build(root, data) {
     timeLabel.textContent = `${f.label}: t = ${(f.t_s * 1e6).toPrecision(3)} us (${k + 1} of ${frames.length})`;
     if (colourBy === "body") legend.innerHTML = '<b style="color:#296bb3">body 1</b> <b style="color:#ed801f">body 2</b>';
     else {
-      const what = frames[k].dissipation ? "dissipated so far" : data.dissipation.label;
+      const what = frames[k].dissipation ? "dissipated so far" : finalDissipation ? data.dissipation.label : "(none recorded in this snapshot)";
       legend.textContent = `energy ${what}: ${(vmax / 1e3).toExponential(1)} J (light) to ${vmax.toExponential(1)} J (dark red), grey none`;
     }
     render();

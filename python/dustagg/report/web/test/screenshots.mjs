@@ -45,7 +45,8 @@ try {
   shots.page = path.join(out, "page_view.png");
   await view.screenshot({ path: shots.page });
   const label = await view.locator(".dv-time").textContent();
-  console.log(JSON.stringify({ shots, frames: Number(last) + 1, label, colours, errors }));
+  const legend = await view.locator(".dv-legend").textContent();
+  console.log(JSON.stringify({ shots, frames: Number(last) + 1, label, legend, colours, errors }));
 } finally {
   await browser.close();
 }
