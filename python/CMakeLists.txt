@@ -4,7 +4,7 @@
 # python/, and the pybind11 bindings of the collision (dustagg/_core) built beside them.
 set(DUSTAGG_PYTHON_OUT ${CMAKE_BINARY_DIR}/python)
 file(GLOB _py_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
-     ${CMAKE_CURRENT_SOURCE_DIR}/dustagg/*.py)
+     ${CMAKE_CURRENT_SOURCE_DIR}/dustagg/*.py ${CMAKE_CURRENT_SOURCE_DIR}/dustagg/report/*.py)
 set(_py_outputs "")
 foreach(rel ${_py_sources} dustagg_io.py)
   add_custom_command(OUTPUT ${DUSTAGG_PYTHON_OUT}/${rel}
@@ -14,8 +14,11 @@ foreach(rel ${_py_sources} dustagg_io.py)
 endforeach()
 add_custom_target(dustagg_python ALL DEPENDS ${_py_outputs})
 
-# Debian's python3 (the one whose python3-numpy, -pandas, -matplotlib, -vtk9 the package uses).
-set(Python_EXECUTABLE /usr/bin/python3)
+# Debian's python3 (the one whose python3-numpy, -pandas, -matplotlib, -vtk9 the package uses),
+# unless the build is given one (python/setup.py gives the interpreter pip runs).
+if(NOT Python_EXECUTABLE)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
 find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 # The bindings link the core library into a shared module, so the core is compiled as
