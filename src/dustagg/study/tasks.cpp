@@ -256,7 +256,6 @@ class Planner {
     const std::vector<StudyTask> none;
     sp.collision_cost = [&](double R, double v) { return estimated_work(make_collision(make_sphere(phi, R, 1, 1), v), none); };
     sp.sphere_cost = [&](double R) { return estimated_work(make_sphere(phi, R, 1, 1), none); };
-    const double m1 = m1_g;
     const double f_threshold = s_.threshold;
     const study::DesignResult result = [&](const study::DesignPoint& p) -> std::optional<study::Outcome> {
       const StudyTask c = make_collision(make_sphere(phi, p.radius_r1, p.cell, p.cut), p.v_m_s);
@@ -264,7 +263,7 @@ class Planner {
       std::ifstream in(c.done_file);
       const auto j = nlohmann::json::parse(in, nullptr, false);
       if (j.is_discarded() || !j.contains("f_gro") || !j.contains("monomers")) return std::nullopt;
-      const double mass_g = j["monomers"]["body1"].get<double>() * m1;
+      const double mass_g = j["monomers"]["body1"].get<double>() * m1_g;
       return study::Outcome{std::log(mass_g) - study::kBounceSlope * std::log(p.v_m_s), j["f_gro"].get<double>() < f_threshold};
     };
     study::DesignOptions o;
