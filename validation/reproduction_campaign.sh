@@ -15,6 +15,8 @@
 # compressions were started before the design keys existed): the script then checks that the
 # recorded study has the same [study], preparation and variants' keys as the file (so the cells
 # are the file's) and goes on with --force, which keeps every finished task whose output exists.
+# Start it only when no other process works in DIR (a compression started by hand with `study
+# task` would otherwise be started a second time: stop it first, it resumes from its checkpoint).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 bin=${BIN:-$here/build/bin/dustagg}
@@ -23,7 +25,7 @@ dir=${2:-/work/campaign/reproduction_phi05}
 data=${3:-$here/data/reproduction_phi05}
 jobs=${JOBS:-2}
 nice_level=${NICE:-19}
-[[ $study == -h || $study == --help ]] && { sed -n '2,17p' "$0"; exit 0; }
+[[ $study == -h || $study == --help ]] && { sed -n '2,19p' "$0"; exit 0; }
 [[ -x $bin ]] || { echo "reproduction_campaign.sh: error: no dustagg at $bin (build first)" >&2; exit 2; }
 [[ -f $study ]] || { echo "reproduction_campaign.sh: error: no study file $study" >&2; exit 2; }
 
