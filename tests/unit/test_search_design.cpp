@@ -6,7 +6,8 @@
 //   truth it buys the grid's interval for fewer particle-steps (the ratio is printed);
 // - its plan is the same whichever runs finish first, and every plan is a prefix of the later ones;
 // - the random-cell logistic recovers a known between-cell scatter, and finds none where there is none;
-// - the planner keeps cut 1's ids and seeds, and adds cuts and the design's tasks.
+// - the planner keeps cut 1's ids and seeds, and adds cuts and the design's tasks; the paper's
+//   bootstrap draws a cell with all its cuts.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -27,6 +28,7 @@
 #include "dustagg/study/search_design.hpp"
 #include "dustagg/study/study_file.hpp"
 #include "dustagg/study/tasks.hpp"
+#include "dustagg/study/thresholds.hpp"
 
 using namespace dustagg;
 using namespace dustagg::study;
@@ -343,4 +345,22 @@ TEST(Cuts, DesignKeysAreChecked) {
   EXPECT_THROW(read_study_file(write_study("bad2", "mode = \"search\"\nsearch_precision = 0.9\n")), std::exception);
   EXPECT_THROW(read_study_file(write_study("bad3", "mode = \"search\"\nsearch_batch = 2\n")), std::exception);
   EXPECT_THROW(read_study_file(write_study("bad4", "cuts_per_cell = 0\n")), std::exception);
+}
+
+// The paper's bootstrap with cuts: a cell's cuts are drawn together. One column, two masses; at the
+// larger, cell 1's two cuts bounce and cell 2's stick. A crossing (mean f < 0.5) needs cell 1 in
+// both draws of two cells (1/4 of the replicates), against 5/16 when the four runs are drawn as
+// independent units (at least three draws of cell 1's two runs).
+TEST(Cuts, ThePapersBootstrapDrawsACellWithItsCuts) {
+  const std::vector<CellSamples> cells{{0.5, 1e-14, 5.0, {1, 1, 1, 1}}, {0.5, 2e-14, 5.0, {0, 0, 1, 1}}};
+  BootstrapOptions b;
+  b.replicates = 8000;
+  b.cluster = 2;
+  const double by_cell = bootstrap_thresholds(cells, b).m_v1_kg[0].n_valid / 8000.0;
+  b.cluster = 1;
+  const double by_run = bootstrap_thresholds(cells, b).m_v1_kg[0].n_valid / 8000.0;
+  EXPECT_NEAR(by_cell, 0.25, 0.02);   // binomial sd 0.005
+  EXPECT_NEAR(by_run, 0.3125, 0.02);
+  b.cluster = 3;
+  EXPECT_THROW(bootstrap_thresholds(cells, b), std::invalid_argument);  // 4 runs are not whole cells of 3
 }
