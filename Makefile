@@ -10,19 +10,31 @@ FUZZ_SECONDS ?= 600
 BIN := build/bin/dustagg
 JOBS ?= 2
 
-.PHONY: all deps build demo test bench validation fuzz clean
+.PHONY: all deps configure build demo test bench validation fuzz reference clean
 
 all: build
 
 deps:
 	@./tools/ensure_deps.sh $(DEB_PACKAGES)
 
-build: deps
+configure: deps
 	@cmake --preset release >/dev/null
+
+build: configure
 	@cmake --build --preset release -j $(JOBS)
 
-demo: build
+# The demo needs the program alone (its report runs python/report.py from the source tree), not the
+# test binaries that `build` compiles too.
+demo: configure
+	@cmake --build --preset release -j $(JOBS) --target dustagg
 	@./tools/demo.sh
+
+# The generated reference pages (docs/reference/), rewritten from the code's own tables;
+# tests/cli/help_reference.sh fails when the committed ones differ.
+reference: configure
+	@cmake --build --preset release -j $(JOBS) --target dustagg
+	@$(BIN) help --markdown commands >docs/reference/commands.md
+	@$(BIN) help --markdown study-keys >docs/reference/study-keys.md
 
 test: build
 	@ctest --preset release -j $(JOBS)

@@ -421,7 +421,7 @@ def main(argv):
     if disk:
         h.append("<h2>Disk</h2>")
         if disk.get("placeholder_disk"):
-            h.append("<p><b>Placeholder disk parameters</b> (docs/physics.md A17), not the Ueda et al. (2024) IM Lup model.</p>")
+            h.append("<p><b>Placeholder disk parameters</b>: not the Ueda et al. (2024) IM Lup model, whose values were not available; they only reproduce the paper's turbulence cut-off near R = 0.1 mm, so the maximum sizes are illustrative (docs/disk.md).</p>")
         if bound_only:
             h.append("<p><b>Lower bounds</b>: no collision of this grid bounced, so m_v1 is bounded from below by the "
                      "largest sticking mass; v_bounce and R_max below are lower bounds.</p>")

@@ -32,8 +32,9 @@ constexpr double kCmPerM = 100.0;
 constexpr double kCmPerAu = 1.495978707e13;
 constexpr double kReferencePhi = 0.4;  // A18: the paper's single dashed v_imp curve
 constexpr const char* kPlaceholderWarning =
-    "the disk parameters are PLACEHOLDERS (docs/physics.md 9.3, A17), not the Ueda et al. 2024 IM Lup model; "
-    "R_max values are illustrative only";
+    "the disk parameters are PLACEHOLDERS, not the IM Lup model of Ueda et al. 2024 (its values were not "
+    "available): they only reproduce the paper's turbulence cut-off near R = 0.1 mm, so R_max values are "
+    "illustrative (give the real ones with --disk FILE; docs/disk.md)";
 
 struct Args {
   std::string disk_file, results_file, curve_csv, cutoff;

@@ -21,5 +21,6 @@ void add_study_command(CLI::App& app);
 void add_report_command(CLI::App& app);
 void add_disk_command(CLI::App& app);
 void add_render_command(CLI::App& app);  // cmd_render.cpp (issue 18)
+void add_help_command(CLI::App& app);    // cmd_help.cpp: the reference pages of docs/reference/
 
 }  // namespace dustagg::cli

@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   dustagg::cli::add_report_command(app);
   dustagg::cli::add_disk_command(app);
   dustagg::cli::add_render_command(app);
+  dustagg::cli::add_help_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,6 +12,7 @@
 
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/io/material_file.hpp"
+#include "dustagg/prepare/relax.hpp"
 
 namespace dustagg {
 
@@ -134,6 +135,44 @@ struct Reader {
 
 }  // namespace
 
+const std::vector<StudyKey>& study_keys() {
+  static const std::vector<StudyKey> keys = [] {
+    const StudySpec d;
+    const RelaxOptions relax;
+    auto num = [](double v) { return fmt::format("{}", v); };
+    return std::vector<StudyKey>{
+        {"study", "name", "", "required", "the study's name (a string), recorded in every output"},
+        {"study", "seed", "", num(static_cast<double>(d.seed)), "seed of every random stream of the study (BCCAs, cuts, orientations)"},
+        {"study", "samples", "", num(d.samples), "independent samples (BCCAs) per grid cell; sample k collides with a copy of itself (the paper: 4)"},
+        {"study", "bcca_monomers", "monomers", num(static_cast<double>(d.bcca_monomers)), "monomers of each BCCA, a power of two (the paper: 16384)"},
+        {"study", "material_preset", "", d.material.name, "built-in material (docs/materials.md); or a [material] table, not both"},
+        {"material", "(keys of docs/materials.md)", "in the key's name", "the ice preset", "the material as a table: r1_um, rho_g_cm3, gamma_mJ_m2, poisson, young_GPa, xi_crit_nm, twist_stiffness, ..."},
+        {"grid", "filling_factors", "", "required", "filling factors of the compressed cells, each in (0, 0.74), e.g. [0.4, 0.45, 0.5]"},
+        {"grid", "radii_r1", "r1", "required", "a table: for each filling factor (as a key, e.g. \"0.4\") the list of sphere radii"},
+        {"grid", "velocities_m_per_s", "m/s", "the paper's grid", "impact velocities; absent: 2 x 10^(0.1 i) m/s, i < velocity_count"},
+        {"grid", "velocity_count", "", num(kPaperVelocityCount), "length of the paper's velocity grid when velocities_m_per_s is absent"},
+        {"grid", "mode", "", d.grid_mode, "full (every radius at every velocity) or search (bisect the threshold per phi and v; docs/studies.md)"},
+        {"grid", "search_tolerance", "relative", num(d.search_tolerance), "search mode: relative width in radius at which the bisection stops"},
+        {"preparation", "strain_rate", "1/t_c", num(d.strain_rate), "compression rate C_v (docs/physics.md 6.2, A4)"},
+        {"preparation", "relax_fast", "", d.relax_fast ? "true" : "false", "shortened sphere relaxation (demo and tests only)"},
+        {"preparation", "damping", "", num(relax.damping), "k_n of the damping in compression and relaxation (docs/physics.md 4, A3)"},
+        {"preparation", "relax_ke", "F_c delta_c", num(relax.ke_per_monomer), "relaxation stop: kinetic energy per monomer (docs/physics.md 6.6, A19)"},
+        {"preparation", "relax_stable", "t_c", num(relax.stable_time), "relaxation stop: time the contact count stays constant (A19)"},
+        {"collision", "dt", "t_c", num(d.dt), "time step (docs/physics.md 3.2, A21)"},
+        {"collision", "end_coefficient", "", num(d.end_coefficient), "C_end of t_end = C_end (R/r1) (v / 1 m/s)^-1 t_c (docs/physics.md 7, A2)"},
+        {"collision", "early_end", "", d.early_end, "off, on (stop once the outcome is settled) or shadow (run to t_end, record when it settled); docs/collisions.md"},
+        {"collision", "snapshot_every", "steps", num(static_cast<double>(d.snapshot_every)), "a VTK snapshot every so many steps (0: only the phase snapshots)"},
+        {"analysis", "threshold", "", num(d.threshold), "f_gro at which a cell counts as sticking (docs/physics.md 8.2)"},
+        {"analysis", "fit_v_max_m_per_s", "m/s", num(d.fit_v_max_m_s), "velocities below this enter the fixed-slope fit of m_v1 (docs/physics.md 8.3)"},
+        {"analysis", "bootstrap", "replicates", num(d.bootstrap), "bootstrap replicates over samples for the intervals (0: none)"},
+        {"analysis", "coordination_radius_r1", "r1", num(d.coordination_radius_r1), "sphere radius whose coordination is histogrammed (0: the largest)"},
+        {"analysis", "disk_file", "path", "the placeholder disk", "disk TOML for the disk application (docs/disk.md)"},
+        {"variants", "NAME.TABLE.KEY", "", "none", "a named copy of the study changing model choices in [study], [material], [preparation], [collision] (docs/sensitivity.md)"},
+    };
+  }();
+  return keys;
+}
+
 std::vector<double> paper_velocity_grid(int count, double base, double step) {
   std::vector<double> v;
   for (int i = 0; i < count; ++i) v.push_back(base * std::pow(10.0, step * i));
@@ -142,20 +181,35 @@ std::vector<double> paper_velocity_grid(int count, double base, double step) {
 
 namespace {
 
+// The keys study_keys() lists for one TOML table.
+std::set<std::string> keys_of(const std::string& table) {
+  std::set<std::string> keys;
+  for (const StudyKey& k : study_keys())
+    if (k.table == table) keys.insert(k.key);
+  return keys;
+}
+
+// The TOML tables a study file may have: those of study_keys().
+std::set<std::string> tables_of_keys() {
+  std::set<std::string> tables;
+  for (const StudyKey& k : study_keys()) tables.insert(k.table);
+  return tables;
+}
+
 // The study tables of `root` (no [variants]); `path` names the file (and variant) in errors.
 StudySpec parse_study(const toml::table& root, const std::string& path) {
   Reader r{path};
-  r.check_keys(root, "top level", {"study", "material", "grid", "preparation", "collision", "analysis", "variants"});
+  r.check_keys(root, "top level", tables_of_keys());
   StudySpec s;
   const auto& st = r.sub(root, "study", true);
-  r.check_keys(st, "study", {"name", "seed", "samples", "bcca_monomers", "material_preset"});
+  r.check_keys(st, "study", keys_of("study"));
   const toml::node* name = st.get("name");
   if (!name || !name->is_string()) throw InputError(r.where("study", "name"), "missing (a string)");
   s.name = *name->value<std::string>();
   // Seeds up to 2^53: the TOML number is read as a double, exact up to there.
-  s.seed = static_cast<uint64_t>(r.whole(st, "study", "seed", 1, 1, 9007199254740992.0));
-  s.samples = static_cast<int>(r.whole(st, "study", "samples", 4, 1, 1e6));
-  s.bcca_monomers = static_cast<std::size_t>(r.whole(st, "study", "bcca_monomers", 16384, 1, 1073741824.0));
+  s.seed = static_cast<uint64_t>(r.whole(st, "study", "seed", static_cast<double>(s.seed), 1, 9007199254740992.0));
+  s.samples = static_cast<int>(r.whole(st, "study", "samples", s.samples, 1, 1e6));
+  s.bcca_monomers = static_cast<std::size_t>(r.whole(st, "study", "bcca_monomers", static_cast<double>(s.bcca_monomers), 1, 1073741824.0));
   if (s.bcca_monomers & (s.bcca_monomers - 1)) throw InputError(r.where("study", "bcca_monomers"), "must be a power of two");
   if (const toml::node* mp = st.get("material_preset")) {
     if (!mp->is_string()) throw InputError(r.where("study", "material_preset"), "must be a string");
@@ -167,8 +221,8 @@ StudySpec parse_study(const toml::table& root, const std::string& path) {
   }
 
   const auto& g = r.sub(root, "grid", true);
-  r.check_keys(g, "grid", {"filling_factors", "radii_r1", "velocities_m_per_s", "velocity_count", "mode", "search_tolerance"});
-  s.grid_mode = r.choice(g, "grid", "mode", {"full", "search"}, "full");
+  r.check_keys(g, "grid", keys_of("grid"));
+  s.grid_mode = r.choice(g, "grid", "mode", {"full", "search"}, s.grid_mode);
   s.search_tolerance = r.positive(g, "grid", "search_tolerance", s.search_tolerance);
   s.filling_factors = r.numbers(g, "grid", "filling_factors", true);
   if (s.filling_factors.empty()) throw InputError(r.where("grid", "filling_factors"), "empty grid");
@@ -192,32 +246,32 @@ StudySpec parse_study(const toml::table& root, const std::string& path) {
   if (g.get("velocities_m_per_s")) {
     s.velocities_m_s = r.numbers(g, "grid", "velocities_m_per_s", true);
   } else {
-    const double n = r.whole(g, "grid", "velocity_count", 11, 1, 1e4);
+    const double n = r.whole(g, "grid", "velocity_count", kPaperVelocityCount, 1, 1e4);
     s.velocities_m_s = paper_velocity_grid(static_cast<int>(n));
   }
   if (s.velocities_m_s.empty()) throw InputError(r.where("grid", "velocities_m_per_s"), "empty grid");
 
   const auto& p = r.sub(root, "preparation", false);
-  r.check_keys(p, "preparation", {"strain_rate", "relax_fast", "damping", "relax_ke", "relax_stable"});
+  r.check_keys(p, "preparation", keys_of("preparation"));
   s.strain_rate = r.positive(p, "preparation", "strain_rate", s.strain_rate);
-  s.relax_fast = r.flag(p, "preparation", "relax_fast", false);
+  s.relax_fast = r.flag(p, "preparation", "relax_fast", s.relax_fast);
   s.damping = r.positive(p, "preparation", "damping", s.damping, false, true);
   s.relax_ke = r.positive(p, "preparation", "relax_ke", s.relax_ke, false, true);
   s.relax_stable = r.positive(p, "preparation", "relax_stable", s.relax_stable, false, true);
 
   const auto& c = r.sub(root, "collision", false);
-  r.check_keys(c, "collision", {"dt", "end_coefficient", "early_end", "snapshot_every"});
+  r.check_keys(c, "collision", keys_of("collision"));
   s.dt = r.positive(c, "collision", "dt", s.dt);
   s.end_coefficient = r.positive(c, "collision", "end_coefficient", s.end_coefficient);
-  s.early_end = r.choice(c, "collision", "early_end", {"off", "on", "shadow"}, "on");
-  s.snapshot_every = static_cast<int64_t>(r.number(c, "collision", "snapshot_every", 0));
+  s.early_end = r.choice(c, "collision", "early_end", {"off", "on", "shadow"}, s.early_end);
+  s.snapshot_every = static_cast<int64_t>(r.number(c, "collision", "snapshot_every", static_cast<double>(s.snapshot_every)));
 
   const auto& a = r.sub(root, "analysis", false);
-  r.check_keys(a, "analysis", {"threshold", "fit_v_max_m_per_s", "bootstrap", "coordination_radius_r1", "disk_file"});
-  s.threshold = r.positive(a, "analysis", "threshold", 0.5);
-  s.fit_v_max_m_s = r.positive(a, "analysis", "fit_v_max_m_per_s", 10.0);
-  s.bootstrap = static_cast<int>(r.whole(a, "analysis", "bootstrap", 200, 0, 1e7));
-  s.coordination_radius_r1 = r.number(a, "analysis", "coordination_radius_r1", 0);
+  r.check_keys(a, "analysis", keys_of("analysis"));
+  s.threshold = r.positive(a, "analysis", "threshold", s.threshold);
+  s.fit_v_max_m_s = r.positive(a, "analysis", "fit_v_max_m_per_s", s.fit_v_max_m_s);
+  s.bootstrap = static_cast<int>(r.whole(a, "analysis", "bootstrap", s.bootstrap, 0, 1e7));
+  s.coordination_radius_r1 = r.number(a, "analysis", "coordination_radius_r1", s.coordination_radius_r1);
   if (const toml::node* d = a.get("disk_file")) {
     if (!d->is_string()) throw InputError(r.where("analysis", "disk_file"), "must be a string");
     s.disk_file = *d->value<std::string>();

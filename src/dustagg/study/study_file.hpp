@@ -71,6 +71,19 @@ nlohmann::json study_json(const StudySpec& s);
 std::string variant_dir(const std::string& dir, const std::string& name);
 
 // The study's velocity grid 2 x 10^(0.1 i) m/s, i = 0..count-1 (docs/physics.md 7).
-std::vector<double> paper_velocity_grid(int count = 11, double base = 2.0, double step = 0.1);
+inline constexpr int kPaperVelocityCount = 11;
+std::vector<double> paper_velocity_grid(int count = kPaperVelocityCount, double base = 2.0, double step = 0.1);
+
+// One key of a study file: the reader accepts exactly the keys of this table (per TOML table), and
+// `dustagg help --markdown study-keys` prints it as docs/reference/study-keys.md. Defaults are
+// written from the same values the reader falls back to.
+struct StudyKey {
+  std::string table;          // "study", "grid", ... (grid.radii_r1's keys are the filling factors)
+  std::string key;
+  std::string unit;           // "" for a pure number, a name or a switch
+  std::string default_value;  // "required" where there is none
+  std::string meaning;
+};
+const std::vector<StudyKey>& study_keys();
 
 }  // namespace dustagg
