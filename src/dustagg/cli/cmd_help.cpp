@@ -31,8 +31,9 @@ std::string code(const std::string& s) { return s.empty() ? "" : "`" + cell(s) +
 
 // An app's options, those of its option groups (CLI11 keeps them in unnamed sub-apps) included.
 void collect_options(const CLI::App* app, std::vector<const CLI::Option*>& out) {
+  // Options in the empty group are hidden from --help (internal ones): hidden here too.
   for (const CLI::Option* o : app->get_options())
-    if (o != app->get_help_ptr() && o != app->get_help_all_ptr()) out.push_back(o);
+    if (o != app->get_help_ptr() && o != app->get_help_all_ptr() && !o->get_group().empty()) out.push_back(o);
   for (const CLI::App* sub : app->get_subcommands([](const CLI::App*) { return true; }))
     if (sub->get_name().empty()) collect_options(sub, out);
 }
@@ -45,11 +46,11 @@ void command_section(const CLI::App* app, const std::string& path, std::string& 
     md += "| option | value | default | meaning |\n|---|---|---|---|\n";
     for (const CLI::Option* o : opts) {
       const bool positional = o->get_positional() && o->get_lnames().empty() && o->get_snames().empty();
-      std::string name = positional ? o->get_name(true, false) : o->get_name(false, true);
-      if (o->get_required()) name += " (required)";
+      const std::string name = code(positional ? o->get_name(true, false) : o->get_name(false, true)) +
+                               (o->get_required() ? " (required)" : "");
       // A flag takes no value; an option shows its type (and the check CLI11 applies to it).
       const std::string value = o->get_type_size_max() == 0 ? "" : o->get_type_name();
-      md += fmt::format("| {} | {} | {} | {} |\n", code(name), cell(value), code(o->get_default_str()),
+      md += fmt::format("| {} | {} | {} | {} |\n", name, cell(value), code(o->get_default_str()),
                         cell(o->get_description()));
     }
     md += "\n";

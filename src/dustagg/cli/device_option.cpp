@@ -6,9 +6,9 @@ namespace dustagg::cli {
 
 namespace {
 CLI::Option* register_option(CLI::App* cmd, std::string& target) {
-  return cmd->add_option("--device", target,
-                         build_has_cuda() ? "where the steps run: cpu (OpenMP engine) or gpu (CUDA backend)"
-                                          : "where the steps run: cpu (this build has no CUDA backend for gpu)")
+  // One text for every build, so that docs/reference/commands.md is the same for all (a build
+  // without the CUDA backend refuses gpu when it is asked for, below).
+  return cmd->add_option("--device", target, "where the steps run: cpu (OpenMP engine) or gpu (CUDA backend, where built)")
       ->check(CLI::IsMember({"cpu", "gpu"}))
       ->capture_default_str();
 }
