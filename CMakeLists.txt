@@ -36,17 +36,9 @@ if(DUSTAGG_CUDA)
   find_package(CUDAToolkit REQUIRED)
 endif()
 
-find_package(OpenMP REQUIRED)
-find_package(CLI11 CONFIG REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(fmt REQUIRED)
-find_package(MPI REQUIRED COMPONENTS CXX)
-find_package(SQLite3 REQUIRED)
-find_package(ZLIB REQUIRED)  # VTK snapshots, --encoding zlib (Debian zlib1g-dev)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
-# XXH64 checksums of every binary file (io/record.cpp).
-pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+# The libraries: the system's, else the copies in third_party/ (DUSTAGG_BUNDLED_DEPS); MPI,
+# SQLite, zlib and the Python bindings optional (cmake/dependencies.cmake).
+include(cmake/dependencies.cmake)
 
 # The code version recorded in every output file: regenerated at every build (cmake/version.cmake).
 set(DUSTAGG_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/dustagg/version.hpp)

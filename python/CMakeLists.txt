@@ -14,16 +14,27 @@ foreach(rel ${_py_sources} dustagg_io.py)
 endforeach()
 add_custom_target(dustagg_python ALL DEPENDS ${_py_outputs})
 
-# Debian's python3 (the one whose python3-numpy, -pandas, -matplotlib, -vtk9 the package uses).
-set(Python_EXECUTABLE /usr/bin/python3)
-find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
-find_package(pybind11 CONFIG REQUIRED)
 # The bindings link the core library into a shared module, so the core is compiled as
 # position-independent code; -fno-semantic-interposition keeps GCC inlining across its
 # functions as in an executable. Neither changes a floating-point operation (same bits: the
-# bench state hash is unchanged).
+# bench state hash is unchanged). Set whether or not the bindings are built, so that the core's
+# objects are the same in every build.
 set_target_properties(dustagg_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(dustagg_core PRIVATE -fno-semantic-interposition)
+
+# Debian's python3 (the one whose python3-numpy, -pandas, -matplotlib, -vtk9 the package uses).
+# Optional (a collision run does not need it): without Python's headers or pybind11 the package
+# has no _core module and its tests are not registered.
+set(Python_EXECUTABLE /usr/bin/python3)
+find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module)
+if(Python_Development.Module_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(NOT Python_Development.Module_FOUND OR NOT pybind11_FOUND)
+  message(STATUS "dustagg: not built, library absent: the Python bindings dustagg._core and their tests "
+                 "(python3-dev, pybind11-dev)")
+  return()
+endif()
 pybind11_add_module(dustagg_python_core MODULE bindings/core_module.cpp)
 target_link_libraries(dustagg_python_core PRIVATE dustagg_core)
 set_target_properties(dustagg_python_core PROPERTIES OUTPUT_NAME _core

@@ -1,4 +1,4 @@
-find_package(GTest REQUIRED)
+# GoogleTest: the system's or third_party/googletest (cmake/dependencies.cmake).
 include(GoogleTest)
 
 # One executable per tier; CTest labels: unit, physics, integration (validation runs are separate).

@@ -7,8 +7,7 @@ set_source_files_properties(io/manifest.cpp PROPERTIES COMPILE_DEFINITIONS
                             "DUSTAGG_BUILD_MARCH=\"${_dustagg_march}\";DUSTAGG_BUILD_VECTOR_OPTIONS=\"${_dustagg_vector_options}\"")
 add_dependencies(dustagg_core dustagg_version)
 target_include_directories(dustagg_core PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(dustagg_core PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt PkgConfig::TOMLPP PkgConfig::XXHASH ZLIB::ZLIB
-                      MPI::MPI_CXX SQLite::SQLite3)
+target_link_libraries(dustagg_core PUBLIC ${DUSTAGG_CORE_LIBS})  # cmake/dependencies.cmake
 
 file(GLOB DUSTAGG_CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(dustagg ${DUSTAGG_CLI_SOURCES})

@@ -1,6 +1,5 @@
 // `dustagg study run|task|slurm|collect`: a whole study from one TOML file.
 #include <fmt/core.h>
-#include <mpi.h>
 #include <signal.h>
 
 #include <algorithm>
@@ -184,15 +183,13 @@ void add_study_command(CLI::App& app) {
   auto run_device = add_device_option(run);
   run->callback([ra, run_device] {
     if (ra->jobs < 1) throw InputError("--jobs", "must be at least 1");
+    if (ra->mpi && !mpi_farm_built())
+      throw InputError("--mpi", "this build has no MPI (Debian libopenmpi-dev, then configure again)");
     require_device(run_device->device());  // before the study directory is touched
-    int rank = 0;
-    if (ra->mpi) {
-      MPI_Init(nullptr, nullptr);
-      MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    }
+    const int rank = ra->mpi ? mpi_farm_start() : 0;
     StudySpec spec;
     if (rank == 0) spec = prepare_directory(ra->file, ra->dir, ra->force);
-    if (ra->mpi) MPI_Barrier(MPI_COMM_WORLD);
+    if (ra->mpi) mpi_farm_barrier();
     if (rank != 0) spec = recorded_spec(ra->dir);
     RunnerOptions opt = runner_options(ra->dir);
     opt.jobs = ra->jobs;
@@ -220,7 +217,7 @@ void add_study_command(CLI::App& app) {
       r.skipped_after_failure += round.skipped_after_failure;
       r.failed_ids.insert(r.failed_ids.end(), round.failed_ids.begin(), round.failed_ids.end());
       r.interrupted = r.interrupted || round.interrupted;
-      if (ra->mpi) MPI_Barrier(MPI_COMM_WORLD);  // rank 0 plans again once every rank's tasks are done
+      if (ra->mpi) mpi_farm_barrier();  // rank 0 plans again once every rank's tasks are done
       int more = 0;
       if (rank == 0 && !r.failed && !r.interrupted && round.ran > 0) {
         try {
@@ -231,10 +228,10 @@ void add_study_command(CLI::App& app) {
           fmt::print(stderr, "dustagg: warning: study not planned again: {}; rerun `study run` to go on\n", e.what());
         }
       }
-      if (ra->mpi) MPI_Bcast(&more, 1, MPI_INT, 0, MPI_COMM_WORLD);
+      if (ra->mpi) mpi_farm_broadcast(more);
       if (!more) break;
     }
-    if (ra->mpi) MPI_Finalize();
+    if (ra->mpi) mpi_farm_end();
     if (rank != 0) return;
     fmt::print("study {}: {} tasks, {} already done, {} run now, {} failed, {} not run (after a failure)\n", spec.name,
                tasks.size(), r.already_done, r.ran, r.failed, r.skipped_after_failure);

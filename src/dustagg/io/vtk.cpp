@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include "dustagg/build_features.hpp"
+#if DUSTAGG_HAVE_ZLIB
 #include <zlib.h>
+#endif
 
 #include <algorithm>
 #include <cstdint>
@@ -12,6 +15,7 @@
 #include <stdexcept>
 
 #include "dustagg/io/atomic_file.hpp"
+#include "dustagg/io/input_error.hpp"
 
 namespace dustagg {
 
@@ -38,6 +42,10 @@ std::string base64(const std::string& bytes) {
 constexpr std::size_t kBlock = 1 << 15;  // VTK's default block size
 
 std::string zlib_blob(const char* data, std::size_t bytes) {
+#if !DUSTAGG_HAVE_ZLIB
+  (void)data, (void)bytes;
+  throw std::logic_error("vtk: zlib encoding in a build without zlib");  // write_vtp refuses first
+#else
   const std::size_t blocks = (bytes + kBlock - 1) / kBlock;
   std::vector<uint32_t> header{static_cast<uint32_t>(blocks), static_cast<uint32_t>(kBlock),
                                static_cast<uint32_t>(bytes % kBlock)};
@@ -53,6 +61,7 @@ std::string zlib_blob(const char* data, std::size_t bytes) {
     header.push_back(static_cast<uint32_t>(out_len));
   }
   return base64(std::string(reinterpret_cast<const char*>(header.data()), header.size() * 4)) + base64(deflated);
+#endif
 }
 
 class VtpArrays {
@@ -117,6 +126,8 @@ std::vector<double> coordination_numbers(const Aggregate& agg) {
 
 void write_vtp(const std::string& path, const Aggregate& agg, const MaterialConstants& c,
                const std::vector<ScalarArray>& extra, VtkEncoding encoding) {
+  if (encoding == VtkEncoding::Zlib && !DUSTAGG_HAVE_ZLIB)
+    throw InputError("--encoding zlib", "this build has no zlib (Debian zlib1g-dev, then configure again)");
   const std::size_t n = agg.size();
   const auto z = coordination_numbers(agg);
   std::size_t ncomp = 0;

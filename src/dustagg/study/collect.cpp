@@ -1,7 +1,11 @@
 #include "dustagg/study/collect.hpp"
 
 #include <fmt/format.h>
+
+#include "dustagg/build_features.hpp"
+#if DUSTAGG_HAVE_SQLITE
 #include <sqlite3.h>
+#endif
 
 #include <cmath>
 #include <filesystem>
@@ -23,6 +27,7 @@ namespace dustagg {
 
 namespace {
 
+#if DUSTAGG_HAVE_SQLITE
 class Db {
  public:
   explicit Db(const std::string& path) {
@@ -59,6 +64,26 @@ struct Stmt {
     sqlite3_reset(s);
   }
 };
+#else
+// A build without SQLite (cmake/dependencies.cmake) writes the .csv and .json only, and says so.
+struct sqlite3 {};
+class Db {
+ public:
+  explicit Db(const std::string& path) {
+    fmt::print(stderr, "dustagg: note: {} not written: this build has no SQLite (Debian libsqlite3-dev); "
+                       "results.csv and results.json are written\n", path);
+  }
+  void exec(const std::string&) {}
+  sqlite3* get() { return nullptr; }
+};
+
+struct Stmt {
+  Stmt(sqlite3*, const char*) {}
+  template <class T>
+  void bind(int, const T&) {}
+  void run() {}
+};
+#endif
 
 double num(const nlohmann::json& j, const char* a, const char* b = nullptr) {
   const nlohmann::json* p = &j;

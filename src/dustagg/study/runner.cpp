@@ -1,7 +1,6 @@
 #include "dustagg/study/runner.hpp"
 
 #include <fcntl.h>
-#include <mpi.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -14,11 +13,17 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <stdexcept>
 #include <thread>
 
+#include "dustagg/build_features.hpp"
 #include "dustagg/engine/thread_budget.hpp"
 #include "dustagg/study/schedule.hpp"
 #include "dustagg/study/thread_grant.hpp"
+
+#if DUSTAGG_HAVE_MPI
+#include <mpi.h>
+#endif
 
 extern char** environ;
 
@@ -257,6 +262,19 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
   return r;
 }
 
+bool mpi_farm_built() { return DUSTAGG_HAVE_MPI; }
+
+#if DUSTAGG_HAVE_MPI
+int mpi_farm_start() {
+  MPI_Init(nullptr, nullptr);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  return rank;
+}
+void mpi_farm_barrier() { MPI_Barrier(MPI_COMM_WORLD); }
+void mpi_farm_broadcast(int& value) { MPI_Bcast(&value, 1, MPI_INT, 0, MPI_COMM_WORLD); }
+void mpi_farm_end() { MPI_Finalize(); }
+
 RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop,
                            const Replanner& replan) {
   int rank = 0, size = 1;
@@ -339,5 +357,16 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
   r.interrupted = stop.load();
   return r;
 }
+#else
+// Not reached: `study run --mpi` stops at mpi_farm_built() first.
+[[noreturn]] static void no_mpi() { throw std::runtime_error("study run --mpi: this build has no MPI"); }
+int mpi_farm_start() { no_mpi(); }
+void mpi_farm_barrier() { no_mpi(); }
+void mpi_farm_broadcast(int&) { no_mpi(); }
+void mpi_farm_end() { no_mpi(); }
+RunnerReport run_tasks_mpi(const std::vector<StudyTask>&, const RunnerOptions&, const std::atomic<bool>&, const Replanner&) {
+  no_mpi();
+}
+#endif
 
 }  // namespace dustagg

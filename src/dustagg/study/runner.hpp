@@ -40,7 +40,16 @@ using Replanner = std::function<std::vector<StudyTask>()>;
 // the old one (ids are stable).
 RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const RunnerOptions& opt,
                                const std::atomic<bool>& stop, const Replanner& replan = {});
-// Call from every rank after MPI_Init; rank 0 schedules (as the local pool does, `replan` on rank
+// The MPI task farm's collective steps (`study run --mpi`): start (MPI_Init; returns this rank),
+// a barrier, rank 0's value to every rank, end (MPI_Finalize). MPI is optional
+// (cmake/dependencies.cmake): where mpi_farm_built() is false, the command says so before any of
+// these is called.
+bool mpi_farm_built();
+int mpi_farm_start();
+void mpi_farm_barrier();
+void mpi_farm_broadcast(int& value);
+void mpi_farm_end();
+// Call from every rank after mpi_farm_start; rank 0 schedules (as the local pool does, `replan` on rank
 // 0 only), the others execute the tasks it sends them by id. Nothing is lent: the launcher fixes
 // each rank's share of its node.
 RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOptions& opt, const std::atomic<bool>& stop,
