@@ -151,6 +151,9 @@ configure_file(${PROJECT_SOURCE_DIR}/cmake/build_features.hpp.in
 
 string(REPLACE ";" ", " _s "${_dustagg_system}")
 string(REPLACE ";" ", " _b "${_dustagg_bundled}")
+if(NOT _s)
+  set(_s "none")
+endif()
 message(STATUS "dustagg: libraries from the system: ${_s}")
 if(_dustagg_bundled)
   message(STATUS "dustagg: libraries from third_party/ (DUSTAGG_BUNDLED_DEPS=${DUSTAGG_BUNDLED_DEPS}): ${_b}")
