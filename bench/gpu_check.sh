@@ -16,7 +16,7 @@
 # (build.log, gpu_tests.log, bench.jsonl: one bench JSON a line, bench.err). Exit status 0 when
 # everything that ran passed (the 1e9 particle-steps/s goal is reported, not required).
 # Environment: DUSTAGG_BUNDLED_DEPS=ON builds with third_party/ only, as on a bare machine;
-# GPU_CHECK_SECONDS (default 450) is the whole run's time budget.
+# GPU_CHECK_SECONDS (default 450; 1400 for --dry-run) is the whole run's time budget.
 set -uo pipefail
 dry=0
 if [[ ${1:-} == --dry-run ]]; then dry=1; shift; fi
@@ -122,17 +122,23 @@ fmt_rate() { python3 -c "import sys; v=sys.argv[1]; print(f'{float(v):.3e}' if v
 if [[ $dry == 1 ]]; then
   sizes=(10000 100000); steps=(200 20)
 else
-  sizes=(10000 100000 1000000); steps=(2000 1000 300)
+  # 500 steps at 1e6: the download at the end of run() (~0.6 GB) stays a small part of the time.
+  sizes=(10000 100000 1000000); steps=(2000 1000 500)
 fi
+# Other sizes and steps (total monomers; to try the script itself): GPU_CHECK_SIZES="10000" GPU_CHECK_STEPS="20".
+[[ -n ${GPU_CHECK_SIZES:-} ]] && read -r -a sizes <<<"$GPU_CHECK_SIZES"
+[[ -n ${GPU_CHECK_STEPS:-} ]] && read -r -a steps <<<"$GPU_CHECK_STEPS"
 gpu_1e6=""
 for k in "${!sizes[@]}"; do
   n=${sizes[$k]} s=${steps[$k]} m=$((sizes[k] / 2))
   label=$(python3 -c "import sys,math; print(f'1e{round(math.log10(int(sys.argv[1])))}')" "$n")
+  first=${first:-$label}
   c=$(bench "cpu $label" 240 --threads "$cores" --monomers "$m" --steps "$s")
   rc_cpu=$( ((c >= 0)) && fmt_rate "$(field particle_steps_per_s "$c")" || echo none)
   hc=$( ((c >= 0)) && field state_hash "$c")
+  setup_cpu=$( ((c >= 0)) && field setup_s "$c" | cut -c1-5)
   if [[ $dry == 1 ]]; then
-    note "bench $label monomers, $s steps: cpu ($cores threads) $rc_cpu particle-steps/s; gpu not run (dry run)"
+    note "bench $label monomers, $s steps: cpu ($cores threads) $rc_cpu particle-steps/s (set-up ${setup_cpu:-?} s, hash ${hc:-none}); gpu not run (dry run)"
     [[ $rc_cpu == none ]] && fail "bench $label: the CPU run gave no result (see bench.err)"
     continue
   fi
@@ -140,7 +146,7 @@ for k in "${!sizes[@]}"; do
   rg=$( ((g >= 0)) && field particle_steps_per_s "$g")
   hg=$( ((g >= 0)) && field state_hash "$g")
   ratio=$(python3 -c "import sys; g,c=sys.argv[1:3]; print(f'{float(g)/float(c):.1f}x' if g and c else '?')" "$rg" "$( ((c >= 0)) && field particle_steps_per_s "$c")")
-  note "bench $label monomers, $s steps: gpu $(fmt_rate "$rg") particle-steps/s, cpu ($cores threads) $rc_cpu: gpu/cpu $ratio"
+  note "bench $label monomers, $s steps: gpu $(fmt_rate "$rg") particle-steps/s, cpu ($cores threads) $rc_cpu: gpu/cpu $ratio (set-up ${setup_cpu:-?} s)"
   if [[ -n $hg && $hg == "$hc" ]]; then note "   state hash: gpu = cpu ($hg): bit for bit"
   else fail "   state hash: gpu ${hg:-none}, cpu ${hc:-none}: DIFFERENT"; fi
   if [[ $n == 100000 ]]; then
@@ -157,10 +163,10 @@ fi
 # The CPU-side instantiation of the GPU kernels, where this build has it (issue 29): its hash
 # must be the CPU engine's at the first size.
 if "$bin" bench --help 2>/dev/null | grep -q host-kernels; then
-  h=$(bench "host-kernels 1e4" 240 --device host-kernels --threads "$cores" --monomers 5000 --steps "${steps[0]}")
-  c0=$(python3 -c "import json,sys; [print(json.loads(l).get('state_hash','')) for l in open(sys.argv[1]) if json.loads(l).get('check_run')=='cpu 1e4']" "$out/bench.jsonl" 2>/dev/null | head -1)
+  h=$(bench "host-kernels $first" 240 --device host-kernels --threads "$cores" --monomers $((sizes[0] / 2)) --steps "${steps[0]}")
+  c0=$(python3 -c "import json,sys; [print(j.get('state_hash','')) for j in map(json.loads, open(sys.argv[1])) if j.get('check_run')==sys.argv[2]]" "$out/bench.jsonl" "cpu $first" 2>/dev/null | head -1)
   hh=$( ((h >= 0)) && field state_hash "$h")
-  if [[ -n $hh && $hh == "$c0" ]]; then note "host-kernels 1e4: the CPU engine's state hash ($hh)"
-  else fail "host-kernels 1e4: hash ${hh:-none} against the CPU engine's ${c0:-none}: DIFFERENT"; fi
+  if [[ -n $hh && $hh == "$c0" ]]; then note "host-kernels $first: the CPU engine's state hash ($hh)"
+  else fail "host-kernels $first: hash ${hh:-none} against the CPU engine's ${c0:-none}: DIFFERENT"; fi
 fi
 finish
