@@ -92,10 +92,10 @@ else
   elif [[ $rc == 0 && $skipped -gt 0 ]]; then
     fail "gpu tests: FAILED: $skipped skipped on a machine with a GPU ($(grep -m1 -E 'Skipped|SKIPPED' -A1 "$out/gpu_tests.log" | tr '\n' ' ' | cut -c1-200))"
   else
-    fail "gpu tests: FAILED (ctest exit $rc; ${bad:-?} of ${total:-?} failed; $((SECONDS - t)) s): $(grep -E '\(Failed\)|\*\*\*Failed|Timeout' "$out/gpu_tests.log" | head -3 | tr -s ' ' | tr '\n' ';')"
+    fail "gpu tests: FAILED (ctest exit $rc; ${bad:-?} of ${total:-?} failed; $((SECONDS - t)) s): $(sed -n '/The following tests FAILED/,$p' "$out/gpu_tests.log" | grep -oE '[A-Za-z0-9_]+\.[A-Za-z0-9_]+ \((Failed|Timeout|[A-Za-z ]+)\)' | head -4 | tr '\n' ' ')$(grep -m1 -oE 'C\+\+ exception with description "[^"]{0,160}' "$out/gpu_tests.log" | sed 's/^/; first: /')"
   fi
-  grep -E '^[0-9]+: (first 100 steps|2e4 steps|[a-z0-9 ]+:)' "$out/gpu_tests.log" | sed 's/^[0-9]*: /   /' | head -8 \
-    | while read -r l; do echo "   $l"; done
+  # The figures the parity tests print (tests/gpu).
+  while read -r l; do note "   $l"; done < <(grep -E '^[0-9]+: (first 100 steps|2e4 steps):' "$out/gpu_tests.log" | sed 's/^[0-9]*: //' | head -6)
 fi
 
 # 3. The bench: GPU and CPU on the same collision and the same steps at each size.
