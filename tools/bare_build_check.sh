@@ -8,7 +8,7 @@
 # bench/gpu_check.sh --dry-run with this machine's nvcc). Run as root:
 #   tools/bare_build_check.sh [CHROOT_DIR]     # default /work/chroot/bookworm, kept for the next run
 # The chroot is made once (about 3 minutes, Debian packages through apt's mirror); the build in it
-# has no compiler cache.
+# has no compiler cache: 12 CPU-minutes (57 minutes of wall time on the shared 2-core VM, 2026-12-22).
 set -euo pipefail
 root=$(cd "$(dirname "$(readlink -f "$0")")/.." && pwd)
 dir=${1:-/work/chroot/bookworm}
@@ -60,5 +60,18 @@ t=$SECONDS
 chroot "$dir" /bin/sh -c "cd /build/dustagg && /build/dustagg/bin/test_unit --gtest_brief=1" >"$dir/build/test_unit.log" 2>&1 \
   || { tail -30 "$dir/build/test_unit.log"; echo "bare_build_check: unit tests FAILED"; exit 1; }
 tail -1 "$dir/build/test_unit.log"
+# The features left out say so (one line, exit status 2).
 chroot "$dir" /build/dustagg/bin/dustagg study run /src/dustagg/CMakeLists.txt -o /tmp/x --mpi 2>&1 | head -1 || true
+chroot "$dir" /bin/sh -c '/build/dustagg/bin/dustagg bcca --monomers 16 -o /tmp/b16.agg >/dev/null &&
+  /build/dustagg/bin/dustagg export /tmp/b16.agg -o /tmp/b16.vtp --encoding zlib' 2>&1 | head -1 || true
+# The same bits as the system build: the bench state hash (1000 steps of the 2e4-monomer bench),
+# against this machine's build/bin/dustagg where there is one.
+hb=$(chroot "$dir" /build/dustagg/bin/dustagg bench --threads "$jobs" --json 2>/dev/null | sed -n 's/.*"state_hash": "\(.*\)".*/\1/p')
+if [[ -x $root/build/bin/dustagg ]]; then
+  hs=$("$root/build/bin/dustagg" bench --threads "$jobs" --json 2>/dev/null | sed -n 's/.*"state_hash": "\(.*\)".*/\1/p')
+  [[ -n $hb && $hb == "$hs" ]] || { echo "bare_build_check: bench state hash $hb here, $hs in build/: DIFFERENT"; exit 1; }
+  echo "bench state hash: $hb, the same as build/bin/dustagg's (system libraries)"
+else
+  echo "bench state hash: $hb (no build/bin/dustagg here to compare with)"
+fi
 echo "bare_build_check: unit tests pass in a chroot with only g++, cmake and make; total $((SECONDS - start)) s"
