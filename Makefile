@@ -3,7 +3,14 @@ DEB_PACKAGES := build-essential cmake pkg-config git libcli11-dev libtomlplusplu
                 libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin \
                 python3 python3-numpy python3-matplotlib \
                 libxxhash-dev zlib1g-dev python3-xxhash python3-vtk9 python3-dev pybind11-dev python3-pandas python3-pytest \
-                xvfb xauth util-linux
+                python3-gsd xvfb xauth util-linux
+# Only for the validation tests (`make validation`): ParaView's pvbatch (tests/validation/paraview_frames.sh),
+# 440 MB with its Qt and codecs, which `make test` does not need. python3-paraview conflicts with python3-vtk9 and
+# ships its own vtkmodules (VTK 9.2), which serves the project's VTK uses as well: where it is installed, `make deps`
+# does not ask for python3-vtk9 (which would remove it).
+VALIDATION_PACKAGES := python3-paraview xvfb
+HAVE_PARAVIEW := $(shell dpkg-query -W -f='$${Status}' python3-paraview 2>/dev/null | grep -q 'install ok installed' && echo yes)
+DEPS := $(if $(HAVE_PARAVIEW),$(filter-out python3-vtk9,$(DEB_PACKAGES)),$(DEB_PACKAGES))
 # Only for the coverage-guided fuzzing of the readers (`make fuzz`), not for `make test`.
 FUZZ_PACKAGES := clang libclang-rt-14-dev libomp-dev
 FUZZ_SECONDS ?= 600
@@ -15,7 +22,7 @@ JOBS ?= 2
 all: build
 
 deps:
-	@./tools/ensure_deps.sh $(DEB_PACKAGES)
+	@./tools/ensure_deps.sh $(DEPS)
 
 build: deps
 	@cmake --preset release >/dev/null
@@ -31,6 +38,7 @@ bench: build
 	@$(BIN) bench --threads 2
 
 validation: build
+	@./tools/ensure_deps.sh $(VALIDATION_PACKAGES)
 	@ctest --test-dir build -L validation --output-on-failure
 
 fuzz: deps

@@ -80,8 +80,8 @@ for aggname in ("b", "m"):
         if set(np.unique(comps)) != {0}:
             fails.append(f"{name}: a BCCA is one aggregate, got ids {np.unique(comps)}")
     z = open(os.path.join(w, aggname + "-zlib.vtp")).read()
-    if 'compressor="vtkZLibDataCompressor"' not in z or z.count('format="binary"') != 10 or 'format="ascii"' in z:
-        fails.append(f"{aggname}-zlib.vtp: not 10 binary arrays under vtkZLibDataCompressor")
+    if 'compressor="vtkZLibDataCompressor"' not in z or z.count('format="binary"') != 17 or 'format="ascii"' in z:
+        fails.append(f"{aggname}-zlib.vtp: not 17 binary arrays (points, 7 point arrays, 5 contact arrays, vertex and line cells) under vtkZLibDataCompressor")
     if not sizes[aggname, "zlib"] < sizes[aggname, "base64"] < sizes[aggname, "ascii"]:
         fails.append(f"{aggname}: sizes not zlib < base64 < ascii: {sizes}")
 if fails:

@@ -60,7 +60,7 @@ TEST(StageRequests, TheTinyStudysRequestsAndTheirCommandLines) {
   EXPECT_FALSE(co.cfg.progress);
   EXPECT_EQ(request_args(co), (Args{"collide", d + "/prep/sphere_phi0.5_R5_s1.agg", "--velocity", "12", "--seed",
                                     std::to_string(co.cfg.seed), "--dt", "0.1", "--end-coefficient", "200", "--early-end",
-                                    "on", "-q", "-o", d + "/runs/phi0.5_R5_s1_v12.000"}));
+                                    "on", "-q", "-o", d + "/runs/phi0.5_R5_s1_v12.000", "--snapshots", "0"}));
   // All velocities of a sphere share its orientation seed (docs/physics.md 7); spheres do not.
   EXPECT_EQ(std::get<CollideRequest>(task(tasks, "collide_phi0.5_R5_s1_v2.000").request).cfg.seed, co.cfg.seed);
   EXPECT_NE(std::get<CollideRequest>(task(tasks, "collide_phi0.5_R5_s2_v12.000").request).cfg.seed, co.cfg.seed);
@@ -119,6 +119,7 @@ TEST(StageRequests, EveryFieldShowsInTheRequestsJson) {
   EXPECT_TRUE(differs([](CollideRequest& r) { r.cfg.radius_r1 = 3; }));
   EXPECT_TRUE(differs([](CollideRequest& r) { r.cfg.sample_every = 3; }));
   EXPECT_TRUE(differs([](CollideRequest& r) { r.cfg.snapshot_every = 3; }));
+  EXPECT_TRUE(differs([](CollideRequest& r) { r.cfg.snapshots = 3; }));
   EXPECT_TRUE(differs([](CollideRequest& r) { r.cfg.early_end = EarlyEnd::Shadow; }));
   EXPECT_EQ(request_json(CompressRequest{})["command"], "compress");
   EXPECT_EQ(shell_command("/bin/dustagg", {"collide", "a b.agg", "it's"}), "/bin/dustagg collide 'a b.agg' 'it'\\''s'");

@@ -32,7 +32,12 @@ void add_collide_command(CLI::App& app) {
   cmd->add_option("--gap", a->cfg.gap_r1, "initial surface gap in r1")->capture_default_str();
   cmd->add_option("--radius", a->cfg.radius_r1, "nominal R_agg in r1 (default: from the file)");
   cmd->add_option("--sample-every", a->cfg.sample_every, "steps between energetics samples (default: ~2000 per run)");
-  cmd->add_option("--snapshot-every", a->cfg.snapshot_every, "steps between extra .vtp snapshots (default: none)");
+  a->cfg.snapshots = kCollideSnapshots;
+  cmd->add_option("--snapshots", a->cfg.snapshots,
+                  "extra .vtp snapshots spread evenly over the run, a movie for ParaView (docs/howto-paraview.md); 0: only "
+                  "the initial, maximum-compression and final ones")
+      ->capture_default_str();
+  cmd->add_option("--snapshot-every", a->cfg.snapshot_every, "steps between extra .vtp snapshots (instead of --snapshots)");
   cmd->add_option("--checkpoint-every", a->cfg.checkpoint_every_s, "wall seconds between checkpoints")->capture_default_str();
   cmd->add_option("--early-end", a->early_end,
                   "off: run to t_end; on: stop once the outcome is settled (docs/collisions.md); shadow: run to t_end "
@@ -51,6 +56,7 @@ void add_collide_command(CLI::App& app) {
     require_finite(a->cfg.radius_r1, "--radius");
     if (a->cfg.radius_r1 < 0) throw InputError("--radius", "must not be negative");
     if (a->cfg.sample_every < 0 || a->cfg.snapshot_every < 0) throw InputError("--sample-every/--snapshot-every", "must not be negative");
+    if (a->cfg.snapshots < 0) throw InputError("--snapshots", "must not be negative");
     try {
       a->cfg.early_end = early_end_from_string(a->early_end);
     } catch (const std::invalid_argument& e) {

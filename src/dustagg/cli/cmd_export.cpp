@@ -1,32 +1,101 @@
-// `dustagg export`: an aggregate or cell file as VTK PolyData (.vtp) for OVITO / ParaView.
+// `dustagg export`: an aggregate file, or a collision run's snapshots, for the viewers: VTK
+// PolyData (.vtp) for ParaView, GSD for OVITO and HOOMD-blue, extended XYZ (docs/howto-paraview.md).
 #include <fmt/core.h>
 
+#include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "dustagg/cli/commands.hpp"
 #include "dustagg/cli/prepare_common.hpp"
+#include "dustagg/io/gsd_writer.hpp"
+#include "dustagg/io/input_error.hpp"
 #include "dustagg/io/vtk.hpp"
+#include "dustagg/io/vtk_reader.hpp"
+#include "dustagg/io/xyz_writer.hpp"
+
+namespace fs = std::filesystem;
 
 namespace dustagg::cli {
 
+namespace {
+
+// The frames of the input, read one at a time: a run directory's snapshots in the order of its
+// collision.pvd (time), a single .vtp snapshot, or the view of an aggregate file.
+class FrameSource {
+ public:
+  explicit FrameSource(const std::string& input) {
+    std::error_code ec;
+    if (fs::is_directory(input, ec)) {
+      const fs::path pvd = fs::path(input) / "collision.pvd";
+      if (!fs::exists(pvd, ec)) throw InputError(input, "is a directory but not a collision run (no collision.pvd)");
+      for (const PvdEntry& e : read_pvd(pvd.string())) files_.push_back((fs::path(input) / e.file).string());
+      if (files_.empty()) throw InputError(pvd.string(), "lists no snapshot");
+      run_ = true;
+    } else if (fs::path(input).extension() == ".vtp") {
+      files_.push_back(input);
+    } else {
+      const AggregateFile f = read_input(input);
+      agg_frame_ = view_of(f.agg, derive_constants(f.material));
+    }
+  }
+  bool is_run() const { return run_; }
+  std::size_t frames() const { return agg_frame_ ? 1 : files_.size(); }
+  bool next(ViewFrame& f) {
+    if (agg_frame_) {
+      if (done_) return false;
+      f = *agg_frame_;
+      done_ = true;
+      return true;
+    }
+    if (at_ == files_.size()) return false;
+    f = read_vtp(files_[at_++]);
+    return true;
+  }
+
+ private:
+  std::vector<std::string> files_;
+  std::optional<ViewFrame> agg_frame_;
+  std::size_t at_ = 0;
+  bool done_ = false, run_ = false;
+};
+
+}  // namespace
+
 void add_export_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("export", "write an aggregate file as a VTK .vtp (coordination and aggregate id arrays)");
-  struct Args { std::string file, out, encoding = "ascii"; bool binary = false; };
+  auto* cmd = app.add_subcommand("export", "write an aggregate file or a collision run's snapshots for ParaView (vtp), "
+                                           "OVITO and HOOMD-blue (gsd) or as extended XYZ");
+  struct Args { std::string file, out, format = "vtp", encoding = "ascii"; bool binary = false; };
   auto a = std::make_shared<Args>();
-  cmd->add_option("file", a->file, "aggregate file (.agg)")->required();
-  cmd->add_option("-o,--output", a->out, "output .vtp file")->required();
+  cmd->add_option("file", a->file, "aggregate file (.agg), snapshot (.vtp) or collision run directory")->required();
+  cmd->add_option("-o,--output", a->out, "output file")->required();
+  cmd->add_option("--format", a->format,
+                  "vtp: VTK PolyData (an aggregate file only: a run's snapshots are VTP already); gsd: one GSD frame per "
+                  "snapshot, the contacts as bonds, every field in log/ chunks; xyz: extended XYZ, one block per snapshot")
+      ->check(CLI::IsMember({"vtp", "gsd", "xyz"}))
+      ->capture_default_str();
   cmd->add_option("--encoding", a->encoding,
-                  "arrays as ascii, base64 (inline raw binary, every bit kept) or zlib (inline compressed binary, "
+                  "vtp arrays as ascii, base64 (inline raw binary, every bit kept) or zlib (inline compressed binary, "
                   "every bit kept, the smallest; VTK's vtkZLibDataCompressor, which ParaView and OVITO read)")
       ->check(CLI::IsMember({"ascii", "base64", "zlib"}))
       ->capture_default_str();
   cmd->add_flag("--binary", a->binary, "the same as --encoding zlib");
   cmd->callback([a] {
-    const AggregateFile f = read_input(a->file);
-    const std::string enc = a->binary ? "zlib" : a->encoding;
-    const VtkEncoding e = enc == "zlib" ? VtkEncoding::Zlib : enc == "base64" ? VtkEncoding::Base64 : VtkEncoding::Ascii;
-    write_vtp(a->out, f.agg, derive_constants(f.material), {}, e);
-    fmt::print("export: {} monomers -> {}\n", f.agg.size(), a->out);
+    FrameSource src(a->file);
+    auto next = [&](ViewFrame& f) { return src.next(f); };
+    if (a->format == "vtp") {
+      if (src.is_run()) throw InputError(a->file, "is a collision run, whose snapshots are VTP already (open its collision.pvd)");
+      const std::string enc = a->binary ? "zlib" : a->encoding;
+      const VtkEncoding e = enc == "zlib" ? VtkEncoding::Zlib : enc == "base64" ? VtkEncoding::Base64 : VtkEncoding::Ascii;
+      ViewFrame f;
+      src.next(f);
+      write_vtp(a->out, f, e);
+      fmt::print("export: {} monomers, {} contacts -> {}\n", f.size(), f.contacts.size(), a->out);
+      return;
+    }
+    if (a->format == "gsd") write_gsd(a->out, next);
+    else write_xyz(a->out, next);
+    fmt::print("export: {} frame{} -> {} ({})\n", src.frames(), src.frames() == 1 ? "" : "s", a->out, a->format);
   });
 }
 

@@ -58,7 +58,37 @@ EarlyEnd early_end_from_string(const std::string& s) {
   throw std::invalid_argument("'" + s + "' is not off, on or shadow");
 }
 
+namespace {
+
+// The nominal radius of body 1 (code units): given, from the file, or measured.
+double nominal_radius(const CollisionConfig& cfg, const CollisionInputs& in, const MaterialConstants& mc) {
+  double R_agg = cfg.radius_r1 > 0 ? cfg.radius_r1 * mc.r1 : 0;
+  if (R_agg == 0 && in.a.properties.contains("radius_r1")) R_agg = in.a.properties["radius_r1"].get<double>() * mc.r1;
+  if (R_agg == 0) {
+    Vec3 c = center_of_mass(in.a.agg.particles);
+    for (const Vec3& x : in.a.agg.particles.x) R_agg = std::max(R_agg, norm(x - c));
+    R_agg += mc.r1;
+  }
+  return R_agg;
+}
+
+// t_end of docs/physics.md A2 (code units) and the steps to reach it.
+double end_time(const CollisionConfig& cfg, double R_agg, const MaterialConstants& mc) {
+  return cfg.end_coefficient * (R_agg / mc.r1) / cfg.v_imp_m_s;
+}
+int64_t steps_to(double t_end, double dt) { return static_cast<int64_t>(std::ceil(t_end / dt)); }
+
+// Steps between extra snapshots: as asked, or `snapshots` spread evenly over the run (0: none).
+int64_t snapshot_interval(const CollisionConfig& cfg, int64_t n_steps) {
+  if (cfg.snapshot_every > 0 || cfg.snapshots <= 0) return cfg.snapshot_every;
+  return std::max<int64_t>(1, (n_steps + cfg.snapshots - 1) / cfg.snapshots);
+}
+
+}  // namespace
+
 nlohmann::json collision_identity(const CollisionConfig& cfg, const CollisionInputs& in) {
+  const MaterialConstants mc = derive_constants(in.a.material);
+  const int64_t snapshot_every = snapshot_interval(cfg, steps_to(end_time(cfg, nominal_radius(cfg, in, mc), mc), cfg.dt));
   return {{"v_imp_m_s", cfg.v_imp_m_s},
           {"seed", cfg.seed},
           {"dt_tc", cfg.dt},
@@ -68,7 +98,7 @@ nlohmann::json collision_identity(const CollisionConfig& cfg, const CollisionInp
           {"gap_r1", cfg.gap_r1},
           {"radius_r1", cfg.radius_r1},
           {"sample_every", cfg.sample_every},
-          {"snapshot_every", cfg.snapshot_every},
+          {"snapshot_every", snapshot_every},
           {"early_end", to_string(cfg.early_end)},
           {"input_a", {{"path", in.path_a}, {"fnv64", fmt::format("{:016x}", file_hash(in.path_a))}}},
           {"input_b", {{"path", in.path_b}, {"fnv64", fmt::format("{:016x}", file_hash(in.path_b))}}}};
@@ -98,13 +128,8 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   RunState st;
   System state;
   const std::size_t n1 = in.a.agg.size(), n2 = in.b.agg.size();
-  double R_agg = cfg.radius_r1 > 0 ? cfg.radius_r1 * mc.r1 : 0;
-  if (R_agg == 0 && in.a.properties.contains("radius_r1")) R_agg = in.a.properties["radius_r1"].get<double>() * mc.r1;
-  if (R_agg == 0) {
-    Vec3 c = center_of_mass(in.a.agg.particles);
-    for (const Vec3& x : in.a.agg.particles.x) R_agg = std::max(R_agg, norm(x - c));
-    R_agg += mc.r1;
-  }
+  const double R_agg = nominal_radius(cfg, in, mc);
+  const int64_t snapshot_every = identity["snapshot_every"].get<int64_t>();
 
   // Where the run stands, for the callbacks; `first_step` and `since` mark where this call began stepping.
   auto progress_of = [&](const Stepper& s, int64_t first_step, std::chrono::steady_clock::time_point since) {
@@ -137,9 +162,9 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     ContactParams params = ContactParams::from(mc);
     params.damping = 0;  // no damping in collisions (docs/physics.md 4)
     state = make_system(std::move(both), params, cfg.dt);
-    st.t_end = cfg.end_coefficient * (R_agg / mc.r1) / cfg.v_imp_m_s;
+    st.t_end = end_time(cfg, R_agg, mc);
     st.t_footnote = st.t_end / cfg.footnote_factor;
-    st.n_steps = static_cast<int64_t>(std::ceil(st.t_end / cfg.dt));
+    st.n_steps = steps_to(st.t_end, cfg.dt);
     st.sample_every = cfg.sample_every > 0 ? cfg.sample_every : std::max<int64_t>(1, st.n_steps / 2000);
     const EnergyBooks b0 = state.energy();
     st.K_ini = 0.25 * (2.0 * n1 * n2 / static_cast<double>(n1 + n2)) * tb.v_rel * tb.v_rel;
@@ -164,16 +189,22 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   StepTimers driver_time;  // the driver's own share: analysis and output
   const BodyMasses bm = body_masses(sys, R_agg);
   const Aggregate initial_view = extract_aggregate(sys);
+  const std::optional<ContactPairs> initial_pairs = initial_contacts(dir, resumed, initial_view);
+  const ContactPairs* initial = initial_pairs ? &*initial_pairs : nullptr;
+  auto snapshot_path = [&](const std::string& name) { return (fs::path(dir) / name).string(); };
   if (!resumed) {
-    write_vtp((fs::path(dir) / "snapshots" / "initial.vtp").string(), initial_view, mc);
+    write_snapshot(snapshot_path("snapshots/initial.vtp"), initial_view, sys.time() * mc.t_c_s, sys.step_count(),
+                   monomer_dissipation(sys), mc, initial);
     st.snapshots.push_back({0.0, "snapshots/initial.vtp"});
   }
 
   Aggregate mc_copy;
+  int64_t mc_step = 0;
   bool mc_copy_valid = false, mc_written = false;
   auto write_mc_snapshot = [&] {
     if (!mc_copy_valid || mc_written) return;
-    write_vtp((fs::path(dir) / "snapshots" / "max_compression.vtp").string(), mc_copy, mc);
+    write_snapshot(snapshot_path("snapshots/max_compression.vtp"), mc_copy, st.tracker.t_mc_ * mc.t_c_s, mc_step, st.at_mc,
+                   mc, initial);
     mc_written = true;
   };
   auto sample = [&] {
@@ -201,7 +232,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
       case PhaseEvent::Contact: st.at_contact = monomer_dissipation(sys); st.at_mc = st.at_contact; break;
       case PhaseEvent::NewMaxCompression:
         st.at_mc = monomer_dissipation(sys);
-        mc_copy = extract_aggregate(sys); mc_copy_valid = true; mc_written = false;
+        mc_copy = extract_aggregate(sys); mc_step = sys.step_count(); mc_copy_valid = true; mc_written = false;
         break;
       case PhaseEvent::NewMaxPullK: st.at_K = monomer_dissipation(sys); break;
       case PhaseEvent::Return: write_mc_snapshot(); break;
@@ -238,7 +269,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
   auto steps_to_next_event = [&] {
     const int64_t k0 = sys.step_count();
     int64_t chunk = std::min(st.n_steps - k0, st.sample_every - k0 % st.sample_every);
-    if (cfg.snapshot_every > 0) chunk = std::min(chunk, cfg.snapshot_every - k0 % cfg.snapshot_every);
+    if (snapshot_every > 0) chunk = std::min(chunk, snapshot_every - k0 % snapshot_every);
     if (!st.footnote_done) {
       double t = sys.time();
       for (int64_t m = 1; m <= chunk; ++m) {
@@ -259,9 +290,10 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     sys.run(steps_to_next_event());
     const int64_t k = sys.step_count();
     if (k % st.sample_every == 0 || k == st.n_steps) sample();
-    if (cfg.snapshot_every > 0 && k % cfg.snapshot_every == 0) {
+    if (snapshot_every > 0 && k % snapshot_every == 0) {
+      ScopedTimer timer(driver_time.output);
       const std::string name = fmt::format("snapshots/step_{:09d}.vtp", k);
-      write_vtp((fs::path(dir) / name).string(), extract_aggregate(sys), mc);
+      write_snapshot(snapshot_path(name), extract_aggregate(sys), sys.time() * mc.t_c_s, k, monomer_dissipation(sys), mc, initial);
       st.snapshots.push_back({sys.time() * mc.t_c_s, name});
     }
     if (footnote_due(sys.time())) {
@@ -287,8 +319,8 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
     add_phase_arrays(maps, "compression", difference(st.at_mc, st.at_contact), mc.E_unit_J);
     add_phase_arrays(maps, "stretching", difference(final_dis, st.at_K.empty() ? st.at_mc : st.at_K), mc.E_unit_J);
   }
-  const Aggregate final_view = extract_aggregate(sys);
-  write_vtp((fs::path(dir) / "snapshots" / "final.vtp").string(), final_view, mc, maps);
+  write_snapshot(snapshot_path("snapshots/final.vtp"), extract_aggregate(sys), sys.time() * mc.t_c_s, sys.step_count(),
+                 final_dis, mc, initial, maps);
   if (mc_copy_valid || fs::exists(fs::path(dir) / "snapshots" / "max_compression.vtp"))
     st.snapshots.push_back({st.tracker.t_mc_ * mc.t_c_s, "snapshots/max_compression.vtp"});
   st.snapshots.push_back({sys.time() * mc.t_c_s, "snapshots/final.vtp"});

@@ -35,13 +35,18 @@ struct CollisionConfig {
   double gap_r1 = 1.0;             // initial surface gap (A7)
   double radius_r1 = 0;            // nominal R_agg; 0: from the file, or measured
   int64_t sample_every = 0;        // steps between energetics samples; 0: ~2000 samples per run
-  int64_t snapshot_every = 0;      // steps between extra .vtp snapshots; 0: none
+  int64_t snapshot_every = 0;      // steps between extra .vtp snapshots; 0: `snapshots` decides
+  int64_t snapshots = 0;           // extra .vtp snapshots spread evenly over the run; 0: none
   double checkpoint_every_s = 600; // wall seconds between checkpoints
   EarlyEnd early_end = EarlyEnd::Off;  // settled-outcome early ends (docs/collisions.md)
   // The progress line and the resume/interruption notes, which the collide stage and the Python
   // bindings hook in (tasks/console.hpp show_collision_progress); the driver prints nothing.
   bool progress = true;
 };
+
+// The extra snapshots `dustagg collide` writes unless told otherwise: a movie's worth
+// (docs/howto-paraview.md gives the sizes). Studies and the library default to none.
+inline constexpr int64_t kCollideSnapshots = 50;
 
 enum class RunStatus { Finished, Interrupted };
 
@@ -101,6 +106,7 @@ RunStatus run_collision(const CollisionConfig& cfg, const CollisionInputs& in, c
                         const std::atomic<bool>& stop_requested, const StepperFactory& backend = {});
 
 // The identity of a run: what must match for a checkpoint or an existing directory to be reused.
+// Its snapshot_every is the interval the run uses (`snapshots` turned into steps).
 nlohmann::json collision_identity(const CollisionConfig& cfg, const CollisionInputs& in);
 
 }  // namespace dustagg

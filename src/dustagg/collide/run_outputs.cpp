@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <sstream>
 
 #include "dustagg/io/atomic_file.hpp"
+#include "dustagg/io/vtk_reader.hpp"
 
 namespace dustagg {
 
@@ -36,6 +39,40 @@ void add_phase_arrays(std::vector<ScalarArray>& out, const std::string& phase, c
     dom.values.push_back(k);
   }
   out.push_back(n); out.push_back(s); out.push_back(r); out.push_back(t); out.push_back(dom);
+}
+
+void add_dissipation_arrays(std::vector<ScalarArray>& out, const std::vector<ChannelEnergy>& d, double unit) {
+  ScalarArray n{"dis_normal_J", {}}, s{"dis_slide_J", {}}, r{"dis_roll_J", {}}, t{"dis_twist_J", {}}, all{"dis_total_J", {}};
+  for (const ChannelEnergy& e : d) {
+    n.values.push_back(e.normal * unit); s.values.push_back(e.slide * unit); r.values.push_back(e.roll * unit);
+    t.values.push_back(e.twist * unit); all.values.push_back(e.total() * unit);
+  }
+  out.push_back(n); out.push_back(s); out.push_back(r); out.push_back(t); out.push_back(all);
+}
+
+void write_snapshot(const std::string& path, const Aggregate& state, double t_s, int64_t step,
+                    const std::vector<ChannelEnergy>& dissipated, const MaterialConstants& mc, const ContactPairs* initial,
+                    const std::vector<ScalarArray>& extra) {
+  std::vector<ScalarArray> arrays;
+  add_dissipation_arrays(arrays, dissipated, mc.E_unit_J);
+  arrays.insert(arrays.end(), extra.begin(), extra.end());
+  ViewFrame f = view_of(state, mc, arrays, initial);
+  f.time_s = t_s;
+  f.step = step;
+  write_vtp(path, f);
+}
+
+std::optional<ContactPairs> initial_contacts(const std::string& dir, bool resumed, const Aggregate& start) {
+  if (!resumed) return sorted_pairs(start.contacts);
+  try {
+    const ViewFrame f = read_vtp((std::filesystem::path(dir) / "snapshots" / "initial.vtp").string());
+    ContactPairs out;
+    for (const auto& c : f.contacts) out.push_back(pair_order_key(c));
+    std::sort(out.begin(), out.end());
+    return out;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
 }
 
 void write_timeseries(const std::string& path, const RunState& st, const MaterialConstants& c) {

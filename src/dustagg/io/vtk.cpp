@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <cstring>
 #include <ostream>
-#include <span>
 #include <stdexcept>
 
 #include "dustagg/io/atomic_file.hpp"
@@ -75,11 +74,15 @@ class VtpArrays {
     o_ << "</DataArray>\n";
   }
 
+  // Field data (one tuple, which VTK's reader must be told).
+  void single_tuples(bool on) { one_tuple_ = on; }
+
  private:
   void open(const char* type, const char* name, int comps) {
     o_ << "<DataArray type=\"" << type << "\"";
     if (*name) o_ << " Name=\"" << name << "\"";
     if (comps > 1) o_ << " NumberOfComponents=\"" << comps << "\"";
+    if (one_tuple_) o_ << " NumberOfTuples=\"1\"";
     o_ << " format=\"" << (e_ == VtkEncoding::Ascii ? "ascii" : "binary") << "\">\n";
   }
   // VTK's inline binary: base64 of a UInt32 byte count followed by the raw little-endian
@@ -97,55 +100,71 @@ class VtpArrays {
   }
   std::ostream& o_;
   VtkEncoding e_;
+  bool one_tuple_ = false;
 };
 
-template <class F>
-std::vector<double> flat(std::span<const Vec3> v, F&& unit) {
-  std::vector<double> out;
-  out.reserve(3 * v.size());
-  for (const Vec3& a : v) { out.push_back(unit(a.x)); out.push_back(unit(a.y)); out.push_back(unit(a.z)); }
+// Cell values over all cells: `fill` for each monomer's vertex cell, then the contacts'.
+std::vector<double> over_cells(std::size_t n, double fill, const std::vector<double>& contact_values) {
+  std::vector<double> out(n, fill);
+  out.insert(out.end(), contact_values.begin(), contact_values.end());
   return out;
+}
+
+void write_field(VtpArrays& a, const ViewField& f) {
+  if (f.integer) a.ints("Int32", f.name.c_str(), std::vector<int32_t>(f.values.begin(), f.values.end()));
+  else a.f64(f.name.c_str(), f.components, f.values);
 }
 
 }  // namespace
 
-std::vector<double> coordination_numbers(const Aggregate& agg) {
-  std::vector<double> z(agg.size(), 0.0);
-  for (const auto& p : agg.contacts.pair) { z[p[0]] += 1; z[p[1]] += 1; }
-  return z;
-}
-
-void write_vtp(const std::string& path, const Aggregate& agg, const MaterialConstants& c,
-               const std::vector<ScalarArray>& extra, VtkEncoding encoding) {
-  const std::size_t n = agg.size();
-  const auto z = coordination_numbers(agg);
-  std::size_t ncomp = 0;
-  const auto comp = component_labels(n, agg.contacts, &ncomp);
-  std::vector<int32_t> type(agg.particles.body.begin(), agg.particles.body.end()), zi(z.begin(), z.end()),
-      comp_i(comp.begin(), comp.end());
-  std::vector<int64_t> connectivity(n), offsets(n);
+void write_vtp(const std::string& path, const ViewFrame& f, VtkEncoding encoding) {
+  const std::size_t n = f.size(), m = f.contacts.size();
+  std::vector<int64_t> connectivity(n), offsets(n), line_points, line_offsets;
   for (std::size_t i = 0; i < n; ++i) { connectivity[i] = static_cast<int64_t>(i); offsets[i] = static_cast<int64_t>(i + 1); }
+  line_points.reserve(2 * m);
+  line_offsets.reserve(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    line_points.push_back(f.contacts[k][0]);
+    line_points.push_back(f.contacts[k][1]);
+    line_offsets.push_back(static_cast<int64_t>(2 * (k + 1)));
+  }
   write_atomically(path, [&](std::ostream& o) {
     VtpArrays a(o, encoding);
     o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\""
       << (encoding == VtkEncoding::Zlib ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n<PolyData>\n";
-    o << fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n", n, n);
+    if (f.step >= 0) {
+      o << "<FieldData>\n";
+      a.single_tuples(true);
+      a.f64("TimeValue", 1, {f.time_s}, 9);
+      a.ints("Int64", "step", std::vector<int64_t>{f.step});
+      a.single_tuples(false);
+      o << "</FieldData>\n";
+    }
+    o << fmt::format("<Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"{}\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
+                     n, n, m);
     o << "<Points>\n";
-    a.f64("", 3, flat(agg.particles.x, [&](double x) { return x * c.delta_c_m; }), 10);
+    a.f64("", 3, f.position_m, 10);
     o << "</Points>\n<PointData>\n";
-    a.ints("Int32", "id", agg.particles.id);
-    a.f64("radius", 1, std::vector<double>(n, c.r1 * c.delta_c_m));
-    a.ints("Int32", "type", type);
-    a.ints("Int32", "aggregate_id", comp_i);
-    a.ints("Int32", "coordination", zi);
-    a.f64("v", 3, flat(agg.particles.v, [&](double v) { return v * c.v_unit_m_s; }));
-    a.f64("omega", 3, flat(agg.particles.omega, [&](double w) { return w / c.t_c_s; }));
-    for (const ScalarArray& e : extra) a.f64(e.name.c_str(), 1, e.values);
-    o << "</PointData>\n<Verts>\n";
+    for (const ViewField& field : f.point_fields) write_field(a, field);
+    o << "</PointData>\n<CellData>\n";
+    for (const ViewField& field : f.contact_fields) {
+      ViewField cells = field;
+      cells.values = over_cells(n, field.name == "contact_state" ? -1.0 : 0.0, field.values);
+      write_field(a, cells);
+    }
+    o << "</CellData>\n<Verts>\n";
     a.ints("Int64", "connectivity", connectivity);
     a.ints("Int64", "offsets", offsets);
-    o << "</Verts>\n</Piece>\n</PolyData>\n</VTKFile>\n";
+    o << "</Verts>\n<Lines>\n";
+    a.ints("Int64", "connectivity", line_points);
+    a.ints("Int64", "offsets", line_offsets);
+    o << "</Lines>\n</Piece>\n</PolyData>\n</VTKFile>\n";
   });
+}
+
+void write_vtp(const std::string& path, const Aggregate& agg, const MaterialConstants& c,
+               const std::vector<ScalarArray>& extra, VtkEncoding encoding) {
+  write_vtp(path, view_of(agg, c, extra), encoding);
 }
 
 void write_pvd(const std::string& path, const std::vector<PvdEntry>& entries) {

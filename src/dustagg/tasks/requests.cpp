@@ -56,7 +56,7 @@ nlohmann::json to_json(const CollideRequest& r) {
           {"v_imp_m_s", c.v_imp_m_s}, {"seed", c.seed}, {"dt_tc", c.dt}, {"end_coefficient", c.end_coefficient},
           {"footnote_factor", c.footnote_factor}, {"impact_parameter_r1", c.impact_parameter_r1}, {"gap_r1", c.gap_r1},
           {"radius_r1", c.radius_r1}, {"sample_every", c.sample_every}, {"snapshot_every", c.snapshot_every},
-          {"checkpoint_every_s", c.checkpoint_every_s}, {"early_end", to_string(c.early_end)}, {"progress", c.progress},
+          {"snapshots", c.snapshots}, {"checkpoint_every_s", c.checkpoint_every_s}, {"early_end", to_string(c.early_end)}, {"progress", c.progress},
           {"force", r.force}};
   if (r.device != "cpu") j["device"] = r.device;
   return j;
@@ -143,6 +143,8 @@ std::vector<std::string> args_of(const CollideRequest& r) {
   a.option_if("--radius", c.radius_r1, d.radius_r1);
   a.option_if("--sample-every", c.sample_every, d.sample_every);
   a.option_if("--checkpoint-every", c.checkpoint_every_s, d.checkpoint_every_s);
+  // The command's default is a movie (kCollideSnapshots), the request's none: say it when they differ.
+  if (c.snapshot_every == 0) a.option_if("--snapshots", c.snapshots, kCollideSnapshots);
   a.flag_if("--force", r.force);
   a.option_if("--device", r.device, std::string("cpu"));
   return a.v;
