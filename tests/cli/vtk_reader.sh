@@ -82,8 +82,9 @@ for aggname in ("b", "m"):
     z = open(os.path.join(w, aggname + "-zlib.vtp")).read()
     if 'compressor="vtkZLibDataCompressor"' not in z or z.count('format="binary"') != 17 or 'format="ascii"' in z:
         fails.append(f"{aggname}-zlib.vtp: not 17 binary arrays (points, 7 point arrays, 5 contact arrays, vertex and line cells) under vtkZLibDataCompressor")
-    if not sizes[aggname, "zlib"] < sizes[aggname, "base64"] < sizes[aggname, "ascii"]:
-        fails.append(f"{aggname}: sizes not zlib < base64 < ascii: {sizes}")
+    # base64 and ascii come out nearly even (docs/formats.md): only zlib's gain is a property.
+    if not sizes[aggname, "zlib"] < min(sizes[aggname, "base64"], sizes[aggname, "ascii"]):
+        fails.append(f"{aggname}: zlib not the smallest: {sizes}")
 if fails:
     print("FAIL " + "\nFAIL ".join(fails)); sys.exit(1)
 r = {k: sizes[k[0], "ascii"] / v for k, v in sizes.items()}

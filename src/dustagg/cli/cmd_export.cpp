@@ -2,7 +2,9 @@
 // PolyData (.vtp) for ParaView, GSD for OVITO and HOOMD-blue, extended XYZ (docs/howto-paraview.md).
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -32,6 +34,13 @@ class FrameSource {
       for (const PvdEntry& e : read_pvd(pvd.string())) files_.push_back((fs::path(input) / e.file).string());
       if (files_.empty()) throw InputError(pvd.string(), "lists no snapshot");
       run_ = true;
+      // Every frame gets every field some snapshot has (final.vtp's phase maps; NaN elsewhere):
+      // a GSD reader takes a frame's missing log chunk from frame 0, which must have it.
+      for (const std::string& file : files_) {
+        const ViewFrame layout = read_vtp(file, false);
+        add_new(points_, layout.point_fields);
+        add_new(cells_, layout.contact_fields);
+      }
     } else if (fs::path(input).extension() == ".vtp") {
       files_.push_back(input);
     } else {
@@ -50,10 +59,33 @@ class FrameSource {
     }
     if (at_ == files_.size()) return false;
     f = read_vtp(files_[at_++]);
+    conform(f.point_fields, points_, f.size());
+    conform(f.contact_fields, cells_, f.contacts.size());
     return true;
   }
 
  private:
+  static void add_new(std::vector<ViewField>& all, const std::vector<ViewField>& some) {
+    for (const ViewField& f : some)
+      if (std::none_of(all.begin(), all.end(), [&](const ViewField& a) { return a.name == f.name; })) all.push_back(f);
+  }
+  // The fields of `all` in its order, those the frame lacks filled with NaN (0 if integer).
+  static void conform(std::vector<ViewField>& fields, const std::vector<ViewField>& all, std::size_t rows) {
+    std::vector<ViewField> out;
+    for (const ViewField& a : all) {
+      auto it = std::find_if(fields.begin(), fields.end(), [&](const ViewField& f) { return f.name == a.name; });
+      if (it != fields.end()) {
+        out.push_back(std::move(*it));
+        continue;
+      }
+      ViewField fill = a;
+      fill.values.assign(rows * static_cast<std::size_t>(std::max(1, a.components)),
+                         a.integer ? 0.0 : std::numeric_limits<double>::quiet_NaN());
+      out.push_back(std::move(fill));
+    }
+    fields = std::move(out);
+  }
+  std::vector<ViewField> points_, cells_;
   std::vector<std::string> files_;
   std::optional<ViewFrame> agg_frame_;
   std::size_t at_ = 0;

@@ -20,10 +20,12 @@ ViewField scalar(std::string name, std::vector<double> v, bool integer = false) 
   return {std::move(name), 1, integer, std::move(v)};
 }
 
-ViewField vector3(std::string name, std::span<const Vec3> v, double unit) {
+// `to_si` converts one component (a product or a quotient: the bits differ).
+template <class F>
+ViewField vector3(std::string name, std::span<const Vec3> v, F&& to_si) {
   ViewField f{std::move(name), 3, false, {}};
   f.values.reserve(3 * v.size());
-  for (const Vec3& a : v) { f.values.push_back(a.x * unit); f.values.push_back(a.y * unit); f.values.push_back(a.z * unit); }
+  for (const Vec3& a : v) { f.values.push_back(to_si(a.x)); f.values.push_back(to_si(a.y)); f.values.push_back(to_si(a.z)); }
   return f;
 }
 
@@ -56,7 +58,7 @@ ViewFrame view_of(const Aggregate& agg, const MaterialConstants& c, const std::v
   ViewFrame f;
   f.periodic = agg.box.periodic;
   f.box_m = agg.box.L * c.delta_c_m;
-  f.position_m = vector3("", p.x, c.delta_c_m).values;
+  f.position_m = vector3("", p.x, [&](double x) { return x * c.delta_c_m; }).values;
   std::size_t ncomp = 0;
   const auto comp = component_labels(n, agg.contacts, &ncomp);
   f.point_fields.push_back(scalar("id", {p.id.begin(), p.id.end()}, true));
@@ -64,8 +66,8 @@ ViewFrame view_of(const Aggregate& agg, const MaterialConstants& c, const std::v
   f.point_fields.push_back(scalar("type", {p.body.begin(), p.body.end()}, true));
   f.point_fields.push_back(scalar("aggregate_id", {comp.begin(), comp.end()}, true));
   f.point_fields.push_back(scalar("coordination", coordination_numbers(agg), true));
-  f.point_fields.push_back(vector3("v", p.v, c.v_unit_m_s));
-  f.point_fields.push_back(vector3("omega", p.omega, 1.0 / c.t_c_s));
+  f.point_fields.push_back(vector3("v", p.v, [&](double v) { return v * c.v_unit_m_s; }));
+  f.point_fields.push_back(vector3("omega", p.omega, [&](double w) { return w / c.t_c_s; }));
   for (const ScalarArray& e : extra) f.point_fields.push_back(scalar(e.name, e.values));
 
   const ContactParams params = ContactParams::from(c);

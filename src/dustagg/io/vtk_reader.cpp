@@ -155,7 +155,7 @@ Array parse_array(const std::string& section, const std::map<std::string, std::s
 
 }  // namespace
 
-ViewFrame read_vtp(const std::string& path) {
+ViewFrame read_vtp(const std::string& path, bool values) {
   const std::string s = slurp(path);
   if (s.find("<VTKFile type=\"PolyData\"") == std::string::npos) throw InputError(path, "is not a VTK PolyData (.vtp) file");
   const bool zlib = s.find("compressor=\"vtkZLibDataCompressor\"") != std::string::npos;
@@ -171,7 +171,14 @@ ViewFrame read_vtp(const std::string& path) {
     if (name == "DataArray") {
       const std::size_t end = s.find("</DataArray>", close);
       if (end == std::string::npos) throw InputError(path, "ends inside an array");
-      arrays.push_back(parse_array(section, attributes(tag), s.substr(close + 1, end - close - 1), zlib, path));
+      if (values) {
+        arrays.push_back(parse_array(section, attributes(tag), s.substr(close + 1, end - close - 1), zlib, path));
+      } else {
+        auto at = attributes(tag);
+        const std::string type = at["type"];
+        arrays.push_back({section, type, {at["Name"], at.count("NumberOfComponents") ? std::stoi(at["NumberOfComponents"]) : 1,
+                                          type.rfind("Int", 0) == 0 || type.rfind("UInt", 0) == 0, {}}});
+      }
       k = end + 12;
       continue;
     }
@@ -187,6 +194,13 @@ ViewFrame read_vtp(const std::string& path) {
   const std::size_t verts = piece.count("NumberOfVerts") ? std::stoul(piece["NumberOfVerts"]) : 0;
   const std::size_t lines = piece.count("NumberOfLines") ? std::stoul(piece["NumberOfLines"]) : 0;
   ViewFrame f;
+  if (!values) {
+    for (const Array& a : arrays) {
+      if (a.section == "PointData") f.point_fields.push_back(a.field);
+      if (a.section == "CellData") f.contact_fields.push_back(a.field);
+    }
+    return f;
+  }
   const ViewField *line_points = nullptr, *line_offsets = nullptr;
   for (Array& a : arrays) {
     const std::size_t rows = a.field.values.size() / std::max(1, a.field.components);

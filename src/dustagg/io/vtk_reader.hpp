@@ -10,7 +10,8 @@
 
 namespace dustagg {
 
-ViewFrame read_vtp(const std::string& path);
+// values = false: only the fields' names, components and kinds (no values, no points), cheaply.
+ViewFrame read_vtp(const std::string& path, bool values = true);
 std::vector<PvdEntry> read_pvd(const std::string& path);
 
 }  // namespace dustagg
