@@ -9,12 +9,12 @@ bin=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 command -v pvbatch >/dev/null || fail "no pvbatch: apt-get install python3-paraview xvfb (make validation installs them)"
-"$bin" bcca --monomers 300 --seed 11 -o "$w/a.agg" >/dev/null || fail "bcca"
+"$bin" bcca --monomers 256 --seed 11 -o "$w/a.agg" >/dev/null || fail "bcca"
 "$bin" collide "$w/a.agg" --velocity 20 --seed 2 --end-coefficient 2000 --snapshots 24 -q -o "$w/run" >/dev/null 2>"$w/err" ||
   fail "collide: $(head -c 300 "$w/err")"
 frames=${PARAVIEW_FRAMES_DIR:-$w/frames}
 xvfb-run -a -s "-screen 0 1024x768x24" pvbatch "$src/tests/validation/paraview_render.py" "$w/run" "$frames" 4 \
-  >"$w/pv.log" 2>&1 || fail "pvbatch: $(tail -5 "$w/pv.log")"
+  >"$w/pv.log" 2>&1 || fail "pvbatch: $(grep -m3 -E "ERR|FATL|Error|error" "$w/pv.log") $(tail -2 "$w/pv.log")"
 /usr/bin/python3 - "$frames" <<'PY'
 import sys
 import matplotlib.image as mpimg

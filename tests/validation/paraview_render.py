@@ -1,7 +1,8 @@
 # Run by pvbatch (tests/validation/paraview_frames.sh, docs/howto-paraview.md): opens a collision
 # run's collision.pvd as a new user would, draws the monomers as spheres coloured by the energy
-# each has dissipated so far (dis_total_J) and the contacts as lines coloured by their state,
-# steps through the snapshots and saves FRAMES evenly spaced frames as PNG.
+# each has dissipated so far (dis_total_J, log scale) and the contacts as lines coloured by their
+# state (grey elastic, green new, blue rolling, red sliding, orange twisting), steps through the
+# snapshots and saves FRAMES evenly spaced frames as PNG.
 #   pvbatch paraview_render.py RUN_DIR OUT_DIR FRAMES
 import os
 import sys
@@ -16,13 +17,11 @@ times = list(reader.TimestepValues)
 if len(times) < frames:
     sys.exit(f"{run}: {len(times)} snapshots, fewer than the {frames} frames asked for")
 
-# One camera for every frame: the union of the snapshots' bounds, seen along -z.
-lo, hi = [float("inf")] * 3, [float("-inf")] * 3
-for t in times:
-    reader.UpdatePipeline(t)
-    b = reader.GetDataInformation().GetBounds()
-    lo = [min(lo[k], b[2 * k]) for k in range(3)]
-    hi = [max(hi[k], b[2 * k + 1]) for k in range(3)]
+# One camera for every frame: the two bodies at the start, seen along -z (fragments that fly off
+# leave the picture).
+reader.UpdatePipeline(times[0])
+b = reader.GetDataInformation().GetBounds()
+lo, hi = [b[0], b[2], b[4]], [b[1], b[3], b[5]]
 reader.UpdatePipeline(times[-1])
 top = reader.PointData["dis_total_J"].GetRange()[1]
 
@@ -31,34 +30,45 @@ view.ViewSize = [480, 320]
 view.OrientationAxesVisibility = 0
 view.UseColorPaletteForBackground = 0
 view.Background = [1.0, 1.0, 1.0]
-centre = [(lo[k] + hi[k]) / 2 for k in range(3)]
-extent = max(hi[0] - lo[0], (hi[1] - lo[1]) * 1.5)
-view.CameraFocalPoint = centre
-view.CameraPosition = [centre[0], centre[1], centre[2] + 4 * extent]
-view.CameraViewUp = [0, 1, 0]
-view.CameraParallelProjection = 1
-view.CameraParallelScale = 0.55 * extent / 1.5
-
 spheres = Glyph(Input=reader, GlyphType="Sphere")
 spheres.OrientationArray = ["POINTS", "No orientation array"]
 spheres.ScaleArray = ["POINTS", "radius"]
-spheres.ScaleFactor = 2.0  # the glyph's unit sphere has diameter 1
+spheres.ScaleFactor = 1.2  # the glyph's unit sphere has diameter 1: spheres of 0.6 r1, the contacts show between
 spheres.GlyphMode = "All Points"
 shown = Show(spheres, view)
 ColorBy(shown, ("POINTS", "dis_total_J"))
+# Log colours from a thousandth of the most any monomer dissipated; grey: less (most of them: none).
 lut = GetColorTransferFunction("dis_total_J")
-lut.ApplyPreset("Inferno (matplotlib)", True)
-lut.RescaleTransferFunction(0.0, top if top > 0 else 1.0)
+lut.ApplyPreset("Turbo", True)
 lut.AutomaticRescaleRangeMode = "Never"
+top = top if top > 0 else 1.0
+lut.RescaleTransferFunction(1e-3 * top, top)
+lut.UseLogScale = 1
+lut.UseBelowRangeColor = 1
+lut.BelowRangeColor = [0.82, 0.82, 0.82]
+lut.NanColor = [0.82, 0.82, 0.82]  # log scale: a monomer that dissipated nothing
 
 contacts = Threshold(Input=reader)
 contacts.Scalars = ["CELLS", "contact_state"]
 contacts.LowerThreshold = 0  # the monomers' vertex cells are -1
-contacts.UpperThreshold = 10
+contacts.UpperThreshold = 4
 lines = Show(contacts, view)
 ColorBy(lines, ("CELLS", "contact_state"))
-lines.LineWidth = 2.0
-GetColorTransferFunction("contact_state").RescaleTransferFunction(0.0, 4.0)
+lines.LineWidth = 3.0
+states = GetColorTransferFunction("contact_state")
+states.InterpretValuesAsCategories = 1
+states.Annotations = ["0", "elastic", "1", "new", "2", "rolling", "3", "sliding", "4", "twisting"]
+states.IndexedColors = [0.45, 0.45, 0.45, 0.1, 0.65, 0.2, 0.15, 0.35, 0.9, 0.9, 0.1, 0.1, 1.0, 0.6, 0.0]
+
+# The camera after a first render, which resets it to the data shown.
+Render(view)
+centre = [(lo[k] + hi[k]) / 2 for k in range(3)]
+half = 0.55 * max((hi[0] - lo[0]) / 1.5, hi[1] - lo[1])  # half the height; the width is 1.5 of it
+view.CameraFocalPoint = centre
+view.CameraPosition = [centre[0], centre[1], centre[2] + 10 * half]
+view.CameraViewUp = [0, 1, 0]
+view.CameraParallelProjection = 1
+view.CameraParallelScale = half
 
 os.makedirs(out, exist_ok=True)
 for k in range(frames):
