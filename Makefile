@@ -4,13 +4,12 @@ DEB_PACKAGES := build-essential cmake pkg-config git libcli11-dev libtomlplusplu
                 python3 python3-numpy python3-matplotlib \
                 libxxhash-dev zlib1g-dev python3-xxhash python3-vtk9 python3-dev pybind11-dev python3-pandas python3-pytest \
                 python3-gsd xvfb xauth util-linux
-# Only for the validation tests (`make validation`): ParaView's pvbatch (tests/validation/paraview_frames.sh),
-# 440 MB with its Qt and codecs, which `make test` does not need. python3-paraview conflicts with python3-vtk9 and
-# ships its own vtkmodules (VTK 9.2), which serves the project's VTK uses as well: where it is installed, `make deps`
-# does not ask for python3-vtk9 (which would remove it).
-VALIDATION_PACKAGES := python3-paraview xvfb
-HAVE_PARAVIEW := $(shell dpkg-query -W -f='$${Status}' python3-paraview 2>/dev/null | grep -q 'install ok installed' && echo yes)
-DEPS := $(if $(HAVE_PARAVIEW),$(filter-out python3-vtk9,$(DEB_PACKAGES)),$(DEB_PACKAGES))
+# Only for the validation tests (`make validation`): ParaView's pvbatch (tests/validation/paraview_frames.sh), 440 MB
+# with its Qt and codecs, which `make test` does not need. Its Python modules (python3-paraview) conflict with
+# python3-vtk9 (both ship vtkmodules), so they are unpacked into build/paraview-python, which the test puts on
+# PYTHONPATH, instead of installed over python3-vtk9.
+VALIDATION_PACKAGES := paraview xvfb xauth
+PARAVIEW_PYTHON := build/paraview-python
 # Only for the coverage-guided fuzzing of the readers (`make fuzz`), not for `make test`.
 FUZZ_PACKAGES := clang libclang-rt-14-dev libomp-dev
 FUZZ_SECONDS ?= 600
@@ -22,7 +21,7 @@ JOBS ?= 2
 all: build
 
 deps:
-	@./tools/ensure_deps.sh $(DEPS)
+	@./tools/ensure_deps.sh $(DEB_PACKAGES)
 
 build: deps
 	@cmake --preset release >/dev/null
@@ -37,9 +36,13 @@ test: build
 bench: build
 	@$(BIN) bench --threads 2
 
-validation: build
-	@./tools/ensure_deps.sh $(VALIDATION_PACKAGES)
+validation: build $(PARAVIEW_PYTHON)
 	@ctest --test-dir build -L validation --output-on-failure
+
+$(PARAVIEW_PYTHON):
+	@./tools/ensure_deps.sh $(VALIDATION_PACKAGES)
+	@d=$$(mktemp -d) && chmod 755 $$d && (cd $$d && apt-get download -qq python3-paraview) && dpkg-deb -x $$d/python3-paraview_*.deb $@.tmp \
+	  && rm -rf $$d && mv $@.tmp $@
 
 fuzz: deps
 	@./tools/ensure_deps.sh $(FUZZ_PACKAGES)

@@ -3,12 +3,18 @@
 # (tests/validation/paraview_render.py): coloured by the dissipation so far, stepped through time,
 # four frames rendered. Fails if a frame is blank (almost all background, or too few colours) or
 # if the frames do not change over time. PARAVIEW_FRAMES_DIR keeps the frames (docs/img/).
-# Needs python3-paraview and xvfb (the Makefile's VALIDATION_PACKAGES).
+# Needs Debian's paraview and xvfb and ParaView's Python modules: python3-paraview installed, or
+# unpacked into BUILD/paraview-python (`make validation` does that: it conflicts with python3-vtk9).
 set -uo pipefail
 bin=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-command -v pvbatch >/dev/null || fail "no pvbatch: apt-get install python3-paraview xvfb (make validation installs them)"
+command -v pvbatch >/dev/null || fail "no pvbatch: apt-get install paraview xvfb (make validation installs them)"
+unpacked=$(dirname "$(readlink -f "$bin")")/../paraview-python/usr/lib/python3/dist-packages
+[ -d "$unpacked" ] && export PYTHONPATH=$unpacked${PYTHONPATH:+:$PYTHONPATH}
+echo 'import paraview.simple' >"$w/probe.py"
+xvfb-run -a pvbatch "$w/probe.py" >/dev/null 2>&1 ||
+  fail "pvbatch has no paraview.simple: install python3-paraview or unpack it into $(dirname "$unpacked") (make validation)"
 "$bin" bcca --monomers 256 --seed 11 -o "$w/a.agg" >/dev/null || fail "bcca"
 "$bin" collide "$w/a.agg" --velocity 20 --seed 2 --end-coefficient 2000 --snapshots 24 -q -o "$w/run" >/dev/null 2>"$w/err" ||
   fail "collide: $(head -c 300 "$w/err")"
