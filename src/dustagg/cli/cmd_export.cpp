@@ -59,8 +59,10 @@ class FrameSource {
     }
     if (at_ == files_.size()) return false;
     f = read_vtp(files_[at_++]);
-    conform(f.point_fields, points_, f.size());
-    conform(f.contact_fields, cells_, f.contacts.size());
+    if (run_) {
+      conform(f.point_fields, points_, f.size());
+      conform(f.contact_fields, cells_, f.contacts.size());
+    }
     return true;
   }
 

@@ -62,8 +62,9 @@ class VtpArrays {
   void f64(const char* name, int comps, const std::vector<double>& values, int digits = 6) {
     open("Float64", name, comps);
     if (e_ != VtkEncoding::Ascii) return blob(values.data(), values.size() * sizeof(double));
+    // Zeros (the monomers' cells in the contact arrays, bodies at rest) as "0": a fifth of a snapshot.
     for (std::size_t i = 0; i < values.size(); ++i)
-      o_ << fmt::format("{:.{}e}", values[i], digits) << ((i + 1) % comps == 0 ? '\n' : ' ');
+      o_ << (values[i] == 0 ? std::string("0") : fmt::format("{:.{}e}", values[i], digits)) << ((i + 1) % comps == 0 ? '\n' : ' ');
     o_ << "</DataArray>\n";
   }
   template <class T, class Alloc>
