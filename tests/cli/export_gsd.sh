@@ -170,6 +170,19 @@ if fails:
 print(f"gsd: a run's {len(frames)} snapshots are {len(frames)} frames, every field equal to VTK's reading of them")
 PY
 
+# No contacts at all: zero-row bond chunks, not frame 0's (gsd reads a missing chunk from frame 0).
+"$bin" bcca --monomers 1 --seed 1 -o "$w/one.agg" >/dev/null || fail "bcca 1"
+"$bin" export "$w/one.agg" --format gsd -o "$w/one.gsd" >/dev/null || fail "export of one monomer"
+$py - "$w/one.gsd" <<'PY' || exit 1
+import sys
+import gsd.hoomd
+with gsd.hoomd.open(sys.argv[1], "rb") as t:
+    f = t[0]
+shapes = (f.particles.N, f.bonds.N, f.bonds.group.shape, f.log["bonds/contact_state"].shape)
+if shapes != (1, 0, (0, 2), (0,)):
+    print(f"FAIL one.gsd: N, bonds, group and log/bonds shapes {shapes}"); sys.exit(1)
+PY
+
 # Bad input: one line, exit 2, nothing written.
 expect_bad() {
   local what=$1 out=$2; shift 2

@@ -46,7 +46,8 @@ uint16_t GsdWriter::name_id(const std::string& name) {
 }
 
 void GsdWriter::chunk(const std::string& name, uint8_t type, uint64_t n, uint32_t m, const void* data, std::size_t bytes) {
-  if (n == 0 || m == 0) return;  // the file layer has no empty chunks: a reader sees the schema's default
+  // Chunks of no rows are written too (as the gsd package's writer does): a missing chunk would
+  // be read as frame 0's.
   index_.push_back({frame_, n, at_, m, name_id(name), type});
   out_.write(static_cast<const char*>(data), static_cast<std::streamsize>(bytes));
   at_ += bytes;
