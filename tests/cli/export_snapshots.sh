@@ -4,7 +4,7 @@
 # dissipation sums to the run's books (summary.json) in the final snapshot; contacts between the
 # two bodies formed during the run, so none is "elastic" (0); the snapshots do not change the run
 # (timeseries.csv and summary.json's results the same with --snapshots 0); a snapshot converted
-# with `export --binary` reads back the same.
+# with `export --binary` reads back the same, by VTK and by dustagg.
 set -uo pipefail
 bin=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
@@ -18,6 +18,14 @@ cmp -s "$w/run0/timeseries.csv" "$w/run6/timeseries.csv" || fail "the snapshots 
 step=$(ls "$w/run6/snapshots" | grep '^step_' | head -1)
 [ -n "$step" ] || fail "--snapshots 6 wrote no step snapshot: $(ls "$w/run6/snapshots")"
 "$bin" export "$w/run6/snapshots/$step" --binary -o "$w/step-zlib.vtp" >/dev/null || fail "export SNAPSHOT --binary"
+"$bin" export "$w/run6/snapshots/$step" --encoding base64 -o "$w/step-base64.vtp" >/dev/null || fail "export SNAPSHOT --encoding base64"
+# dustagg's reader of its own snapshots: the same frame from every encoding, so the same GSD bytes.
+for e in zlib base64; do
+  "$bin" export "$w/step-$e.vtp" --format gsd -o "$w/step-$e.gsd" >/dev/null || fail "export $e snapshot --format gsd"
+done
+"$bin" export "$w/run6/snapshots/$step" --format gsd -o "$w/step-ascii.gsd" >/dev/null || fail "export snapshot --format gsd"
+cmp -s "$w/step-zlib.gsd" "$w/step-base64.gsd" && cmp -s "$w/step-zlib.gsd" "$w/step-ascii.gsd" ||
+  fail "the zlib, base64 and ascii copies of a snapshot read back differently"
 /usr/bin/python3 - "$w" "$step" <<'PY'
 import json, os, sys
 import numpy as np
