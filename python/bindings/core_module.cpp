@@ -80,6 +80,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("set_threads", [](int n) { dustagg::apply_thread_budget(n); }, py::arg("threads"), "OpenMP threads of later runs");
   m.attr("version") = std::string(dustagg::kVersion);
   m.attr("git_revision") = std::string(dustagg::kGitRevision);
+  m.attr("COLLIDE_SNAPSHOTS") = dustagg::kCollideSnapshots;  // collide's default, which dustagg.core.collide keeps
   py::class_<dustagg::CollisionConfig>(m, "CollisionConfig", "the options of `dustagg collide` (collide/collision_run.hpp)")
       .def(py::init<>())
       .def_readwrite("v_imp_m_s", &dustagg::CollisionConfig::v_imp_m_s)
@@ -92,6 +93,7 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("radius_r1", &dustagg::CollisionConfig::radius_r1)
       .def_readwrite("sample_every", &dustagg::CollisionConfig::sample_every)
       .def_readwrite("snapshot_every", &dustagg::CollisionConfig::snapshot_every)
+      .def_readwrite("snapshots", &dustagg::CollisionConfig::snapshots)
       .def_readwrite("checkpoint_every_s", &dustagg::CollisionConfig::checkpoint_every_s)
       .def_property(
           "early_end", [](const dustagg::CollisionConfig& c) { return std::string(dustagg::to_string(c.early_end)); },

@@ -14,7 +14,7 @@ git_revision = _core.git_revision
 
 
 def collide(a, output, velocity, b=None, seed=1, dt=0.1, end_coefficient=6.4e3, impact_parameter=0.0, gap=1.0,
-            radius=0.0, sample_every=0, snapshot_every=0, checkpoint_every=600.0, early_end="off",
+            radius=0.0, sample_every=0, snapshot_every=0, snapshots=None, checkpoint_every=600.0, early_end="off",
             progress=True, threads=None, force=False):
     """One collision of aggregate file `a` with `b` (default: a second, independently rotated
     copy of `a`) at relative speed `velocity` (m/s); the options are those of `dustagg collide`
@@ -35,6 +35,8 @@ def collide(a, output, velocity, b=None, seed=1, dt=0.1, end_coefficient=6.4e3, 
     cfg.v_imp_m_s, cfg.seed, cfg.dt, cfg.end_coefficient = float(velocity), int(seed), float(dt), float(end_coefficient)
     cfg.impact_parameter_r1, cfg.gap_r1, cfg.radius_r1 = float(impact_parameter), float(gap), float(radius)
     cfg.sample_every, cfg.snapshot_every = int(sample_every), int(snapshot_every)
+    # None: the command's default (a movie's worth, docs/howto-paraview.md), so the run is the command's.
+    cfg.snapshots = _core.COLLIDE_SNAPSHOTS if snapshots is None else int(snapshots)
     cfg.checkpoint_every_s, cfg.early_end, cfg.progress = float(checkpoint_every), str(early_end), bool(progress)
     command = f"python: dustagg.core.collide({a!r}, {output!r}, velocity={velocity!r}, b={b!r}, seed={seed!r})"
     _core.collide(a, b or "", output, cfg, command)
