@@ -3,12 +3,17 @@ DEB_PACKAGES := build-essential cmake pkg-config git libcli11-dev libtomlplusplu
                 libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev sqlite3 libopenmpi-dev openmpi-bin \
                 python3 python3-numpy python3-matplotlib \
                 libxxhash-dev zlib1g-dev python3-xxhash python3-vtk9 python3-dev pybind11-dev python3-pandas python3-pytest \
-                xvfb xauth util-linux chromium
+                python3-gsd xvfb xauth util-linux chromium
 # The report's 3-D view (python/dustagg/report/web): three.js, esbuild (bundles it into one script
 # that works from file://) and playwright-core (the browser test drives Debian's chromium), from npm.
 WEB := python/dustagg/report/web
-# Only for the validation tests (`make validation`): a one-node Slurm cluster (tests/validation/slurm_cluster.sh).
-VALIDATION_PACKAGES := slurm-wlm munge
+# Only for the validation tests (`make validation`): a one-node Slurm cluster (tests/validation/slurm_cluster.sh),
+# and ParaView's pvbatch (tests/validation/paraview_frames.sh), 440 MB with its Qt and codecs, which
+# `make test` does not need. Its Python modules (python3-paraview) conflict with python3-vtk9 (both ship
+# vtkmodules), so they are unpacked into build/paraview-python, which the test puts on PYTHONPATH,
+# instead of installed over python3-vtk9.
+VALIDATION_PACKAGES := slurm-wlm munge paraview xvfb xauth
+PARAVIEW_PYTHON := build/paraview-python
 # Only for the coverage-guided fuzzing of the readers (`make fuzz`), not for `make test`.
 FUZZ_PACKAGES := clang libclang-rt-14-dev libomp-dev
 FUZZ_SECONDS ?= 600
@@ -52,9 +57,14 @@ test: build
 bench: build
 	@$(BIN) bench --threads 2
 
-validation: build
+validation: build $(PARAVIEW_PYTHON)
 	@./tools/ensure_deps.sh $(VALIDATION_PACKAGES)
 	@ctest --test-dir build -L validation --output-on-failure
+
+$(PARAVIEW_PYTHON):
+	@./tools/ensure_deps.sh $(VALIDATION_PACKAGES)
+	@d=$$(mktemp -d) && chmod 755 $$d && (cd $$d && apt-get download -qq python3-paraview) && dpkg-deb -x $$d/python3-paraview_*.deb $@.tmp \
+	  && rm -rf $$d && mv $@.tmp $@
 
 fuzz: deps
 	@./tools/ensure_deps.sh $(FUZZ_PACKAGES)
