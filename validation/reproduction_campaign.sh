@@ -29,6 +29,13 @@ nice_level=${NICE:-19}
 [[ -x $bin ]] || { echo "reproduction_campaign.sh: error: no dustagg at $bin (build first)" >&2; exit 2; }
 [[ -f $study ]] || { echo "reproduction_campaign.sh: error: no study file $study" >&2; exit 2; }
 
+# On a new machine the study directory starts from the committed records (the cells, the
+# checkpoints of unfinished compressions, the finished collisions' summaries): nothing finished is run again.
+if [[ ! -e $dir && -f $data/study.json ]]; then
+  mkdir -p "$dir" && cp -a "$data/." "$dir/"
+  echo "reproduction campaign: $dir restored from the records in $data"
+fi
+
 force=()
 if [[ -f $dir/study.json ]]; then
   # Same cells? The fields that decide the BCCAs and compressions must match the file's.
@@ -75,7 +82,7 @@ for f in study.toml study.json material.toml results.json results.csv results.sq
   [[ -f $f ]] && copy "$f"
 done
 while IFS= read -r f; do copy "$f"; done < <(find . -path '*/prep/*' \( -name 'cell_s*.agg' -o -name 'cell_s*.csv' \
-  -o -name 'cell_s*.csv.part' -o -name 'bcca_s*.agg' \) -printf '%P\n' | sort)
+  -o -name 'cell_s*.csv.part' -o -name 'cell_s*.checkpoint' -o -name 'bcca_s*.agg' \) -printf '%P\n' | sort)
 while IFS= read -r f; do copy "$f"; done < <(find . -name summary.json -path '*runs/*' -printf '%P\n' | sort)
 while IFS= read -r f; do copy "$f"; done < <(find . -path '*variants/*' \( -name 'results.json' -o -name 'results.csv' \
   -o -name 'material.toml' \) -printf '%P\n' | sort)
