@@ -3,9 +3,9 @@
 # baseline and variants, run where they stopped, collected, tabulated, and their records copied
 # into a committed data folder. The single command that continues the campaign:
 #
-#   validation/reproduction_campaign.sh [STUDY.toml [DIR [DATA]]]   (environment: JOBS=2, NICE=19, BIN=PATH, MPI=N)
+#   validation/reproduction_campaign.sh [STUDY.toml [DIR [DATA]]]   (environment: JOBS=2, NICE=19, BIN=PATH, MPI=N, RECORDS_ONLY=1)
 #
-# STUDY.toml: studies/reproduction_phi05.toml. DIR: the study directory (/work/campaign/reproduction_phi05).
+# STUDY.toml: studies/reproduction_phi05.toml. DIR: the study directory (out/reproduction_phi05 in this checkout, git-ignored; restored from DATA where absent).
 # DATA: the committed copy (data/reproduction_phi05 in this checkout). Resumable: finished tasks
 # are skipped, interrupted compressions, relaxations and collisions resume from their checkpoints,
 # and the sequential design plans its next collisions from what has finished. Niced: it runs
@@ -21,7 +21,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 bin=${BIN:-$here/build/bin/dustagg}
 study=${1:-$here/studies/reproduction_phi05.toml}
-dir=${2:-/work/campaign/reproduction_phi05}
+dir=${2:-$here/out/reproduction_phi05}
 data=${3:-$here/data/reproduction_phi05}
 jobs=${JOBS:-2}
 nice_level=${NICE:-19}
@@ -62,17 +62,21 @@ EOF
   force=(--force)
 fi
 
-start=$(date +%s)
-if [[ -n ${MPI:-} ]]; then
-  nice -n "$nice_level" mpirun -np "$MPI" "$bin" study run "$study" -o "$dir" --mpi --quiet "${force[@]}"
-else
-  nice -n "$nice_level" "$bin" study run "$study" -o "$dir" --jobs "$jobs" --quiet "${force[@]}"
+# RECORDS_ONLY=1: no study run, only the collection and the records of what has finished (for a
+# campaign stopped with SIGTERM, whose tasks checkpointed, before its machine goes away).
+if [[ -z ${RECORDS_ONLY:-} ]]; then
+  start=$(date +%s)
+  if [[ -n ${MPI:-} ]]; then
+    nice -n "$nice_level" mpirun -np "$MPI" "$bin" study run "$study" -o "$dir" --mpi --quiet "${force[@]}"
+  else
+    nice -n "$nice_level" "$bin" study run "$study" -o "$dir" --jobs "$jobs" --quiet "${force[@]}"
+  fi
+  echo "reproduction campaign: study run finished in $(( $(date +%s) - start )) s (wall, this machine)"
 fi
-echo "reproduction campaign: study run finished in $(( $(date +%s) - start )) s (wall, this machine)"
 nice -n "$nice_level" "$bin" study collect "$dir" | tee "$dir/collect.txt"
 python3 "$here/validation/reproduction_table.py" "$dir" | tee "$dir/ladder.md"
 
-# The records: small enough to commit (cells of 4096 monomers ~0.5 MB each; spheres are left out,
+# The records: small enough to commit (cells of 4096 monomers ~2 MB each; spheres are left out,
 # they are cut again from the cells by the same seeds, the same bits).
 mkdir -p "$data"
 copy() { mkdir -p "$data/$(dirname "$1")"; cp -p "$dir/$1" "$data/$1"; }
