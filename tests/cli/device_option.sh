@@ -64,7 +64,9 @@ fi
 
 # Slurm scripts for a GPU partition: one GPU and --device gpu for the stages that step a state,
 # none for bcca. Written without a GPU at hand (a login node), so not refused for the lack of one.
-if "$bin" study slurm "$src/studies/tiny.toml" -o "$w/sl" --device gpu >"$w/out" 2>"$w/err"; then
+"$bin" study slurm "$src/studies/tiny.toml" -o "$w/sl" --device gpu >"$w/out" 2>"$w/err"
+rc=$?
+if [[ $rc -eq 0 ]]; then
   for st in compress sphere collide; do
     grep -q -- '--gres=gpu:1' "$w/sl/slurm/$st.sbatch" && grep -q -- '--device gpu' "$w/sl/slurm/$st.sbatch" ||
       note "study slurm --device gpu: $st.sbatch asks for no GPU: $(cat "$w/sl/slurm/$st.sbatch")"
@@ -72,10 +74,15 @@ if "$bin" study slurm "$src/studies/tiny.toml" -o "$w/sl" --device gpu >"$w/out"
   grep -q -- 'gpu' "$w/sl/slurm/bcca.sbatch" && note "study slurm --device gpu: bcca.sbatch asks for a GPU"
   echo "ok: study slurm --device gpu -> $(grep -- '--device' "$w/sl/slurm/collide.sbatch" | cut -c1-60)..."
 else
-  grep -q '^dustagg: error: --device: this build has no CUDA backend' "$w/err" || note "study slurm --device gpu failed: $(cat "$w/err")"
+  [[ $rc -eq 2 && $(wc -l <"$w/err") -eq 1 ]] && grep -q '^dustagg: error: --device: this build has no CUDA backend' "$w/err" \
+    || note "study slurm --device gpu failed (exit $rc, want 2 and one error line): $(cat "$w/err")"
   echo "ok: study slurm -> $(cat "$w/err")"
 fi
 
-"$bin" bench --device tpu --steps 1 >"$w/out" 2>&1 && note "bench --device tpu was accepted"
+# An unknown device: the bad-input contract, exit status 2 and exactly one error line, naming --device.
+"$bin" bench --device tpu --steps 1 >"$w/out" 2>"$w/err"
+rc=$?
+[[ $rc -eq 2 && $(wc -l <"$w/err") -eq 1 ]] && grep -q '^dustagg: error: .*--device: tpu' "$w/err" \
+  || note "bench --device tpu: exit status $rc, want 2 and one '--device' error line: $(head -c 300 "$w/err")"
 "$bin" bench --device cpu --monomers 10 --steps 2 --json >"$w/out" 2>&1 || note "bench --device cpu failed: $(head -c 300 "$w/out")"
 exit $fail

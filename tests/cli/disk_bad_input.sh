@@ -96,7 +96,19 @@ grep -q 'warning' "$w/err" || note "placeholder file: no warning"
 grep -q '"placeholder_disk": false' "$w/real.json" || note "real disk: placeholder_disk is not false"
 # --results with a null entry is accepted (skipped with a note).
 echo '{"m_v1_g": {"0.4": 1.676e-8, "0.45": null}, "other": 1}' >"$w/ok.json"
-"$bin" disk --results "$w/ok.json" --json >"$w/out" 2>"$w/err" || note "--results run failed: $(cat "$w/err")"
+"$bin" disk --results "$w/ok.json" --json >"$w/out" 2>"$w/err"
+rc=$?
+if [[ $rc -ne 0 ]]; then
+  note "--results with a null entry: exit status $rc, want 0: $(cat "$w/err")"
+else
+  [[ $(grep -c '^dustagg: note: .*ok.json: no m_v1 for phi = 0.45; skipped$' "$w/err") -eq 1 ]] \
+    || note "--results with a null entry: no one-line note that phi 0.45 was skipped: $(cat "$w/err")"
+  python3 - "$w/out" <<'PY' || note "--results with a null entry: the results are not phi 0.4 alone"
+import json, sys
+j = json.load(open(sys.argv[1]))
+assert [(r["phi"], r["m_v1_source"]) for r in j["results"]] == [(0.4, "given")], j["results"]
+PY
+fi
 
 [[ $fail -eq 0 ]] && echo "all disk CLI checks passed"
 exit $fail

@@ -71,7 +71,9 @@ compress=(compress "$w/b.agg" --phi 0.3 --strain-rate 1e-4 --log-every 20 --chec
 for case in flip truncate prev; do
   rm -f "$w/$case".*
   "$bin" "${compress[@]}" -o "$w/$case" >/dev/null 2>&1 & pid=$!
-  for _ in $(seq 300); do [[ -e $w/$case.checkpoint.prev ]] && break; sleep 0.05; done
+  # SIGTERM once the run has written its second checkpoint (the first is kept as .prev), however
+  # long that takes.
+  until [[ -e $w/$case.checkpoint.prev ]]; do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
   kill -TERM $pid 2>/dev/null; wait $pid; rc=$?
   [[ $rc -eq 130 && -f $w/$case.checkpoint ]] || { note "damaged checkpoint ($case): the run was not interrupted (exit $rc)"; continue; }
   size=$(stat -c %s "$w/$case.checkpoint")

@@ -13,13 +13,14 @@ raw = open(sys.argv[1], "rb").read(); n = struct.unpack_from("<Q", raw, 18)[0]
 print(hashlib.sha256(raw[26 + n:]).hexdigest())
 PY
 }
-# interrupt CONDITION CMD...: starts CMD (output in $w/int.log), sends SIGTERM once the shell
-# condition holds (polled), expects exit 130.
+# interrupt CONDITION CMD...: starts CMD (output in $w/int.log), sends SIGTERM as soon as the shell
+# condition holds (an event of the run, polled however long it takes: no clock decides where the
+# signal lands), expects exit 130.
 interrupt() {
   local cond=$1; shift
   "$@" >"$w/int.log" 2>&1 & local pid=$!
-  for _ in $(seq 300); do eval "$cond" && break; kill -0 $pid 2>/dev/null || break; sleep 0.05; done
-  sleep 0.$((RANDOM % 5))
+  until eval "$cond"; do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
+  eval "$cond" || note "'$*' ended before '$cond' held: $(tail -2 "$w/int.log")"
   kill -TERM $pid 2>/dev/null; wait $pid; local rc=$?
   [[ $rc -eq 130 ]] || note "interrupted '$*' exited $rc, not 130: $(tail -2 "$w/int.log")"
 }

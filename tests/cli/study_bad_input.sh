@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
-# Issue 5, bad input: each gets a one-line error naming where, a nonzero exit, and no result lost.
+# Issue 5, bad input: each gets the contract's answer (exit status 2 and exactly one line on stderr,
+# "dustagg: error: <what>: <why>", naming where) and no result is lost.
 set -uo pipefail
 bin=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
 fail=0
 expect_error() {  # name, pattern, command...
   local name=$1 pattern=$2; shift 2
-  local out rc
-  out=$("$@" 2>&1); rc=$?
-  if [[ $rc -eq 0 ]]; then echo "FAIL $name: exit 0"; fail=1; return; fi
-  if ! grep -qE "$pattern" <<<"$out"; then echo "FAIL $name: message '$out' lacks /$pattern/"; fail=1; return; fi
-  [[ $(grep -c . <<<"$out") -le 2 ]] || { echo "FAIL $name: more than a one-line error: $out"; fail=1; }
+  local err rc
+  err=$("$@" 2>&1 >/dev/null); rc=$?
+  if [[ $rc -ne 2 ]]; then echo "FAIL $name: exit $rc, want 2: $err"; fail=1; return; fi
+  if [[ $(printf '%s\n' "$err" | wc -l) -ne 1 || $err != "dustagg: error: "* ]]; then
+    echo "FAIL $name: stderr is not exactly one 'dustagg: error: ' line: $err"; fail=1; return
+  fi
+  if ! grep -qE "$pattern" <<<"$err"; then echo "FAIL $name: message '$err' lacks /$pattern/"; fail=1; return; fi
+  echo "ok: $name -> $err"
 }
 base=$src/studies/tiny.toml
 sed 's/^samples = 2/samples = 2\nsampels = 3/' "$base" >"$w/unknown.toml"

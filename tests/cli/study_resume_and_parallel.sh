@@ -9,10 +9,17 @@ physics() { cut -d, -f1-14 "$1/results.csv"; }   # everything but the run direct
 
 "$bin" study run "$study" -o "$w/serial" --jobs 1 -q >"$w/serial.log" 2>&1
 
-# Interrupt part-way (SIGINT, as Ctrl-C would), then rerun the same command.
-set +e
-timeout -s INT 6 "$bin" study run "$study" -o "$w/cut" --jobs 1 -q >"$w/cut1.log" 2>&1
-set -e
+# Interrupt part-way (SIGINT, as Ctrl-C would) once the first collision has finished, however long
+# that takes: the interrupt lands inside the study on any machine. Then rerun the same command.
+"$bin" study run "$study" -o "$w/cut" --jobs 1 -q >"$w/cut1.log" 2>&1 & pid=$!
+until compgen -G "$w/cut/runs/*/summary.json" >/dev/null; do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
+kill -INT $pid 2>/dev/null || true
+rc=0; wait $pid || rc=$?
+done_before=$(find "$w/cut/runs" -name summary.json | wc -l)
+[[ $rc -eq 130 ]] && grep -q "^interrupted: rerun the same command to resume" "$w/cut1.log" \
+  || { echo "the study was not interrupted (exit $rc, want 130): $(tail -2 "$w/cut1.log")"; exit 1; }
+[[ $done_before -ge 1 && $done_before -lt 8 && ! -e $w/cut/results.csv ]] \
+  || { echo "the interrupt did not land inside the study: $done_before of 8 collisions done"; exit 1; }
 "$bin" study run "$study" -o "$w/cut" --jobs 1 -q >"$w/cut2.log" 2>&1
 "$bin" study collect "$w/cut" >/dev/null   # collecting again must not duplicate rows
 diff <(physics "$w/serial") <(physics "$w/cut") || { echo "resumed study differs from the serial run"; exit 1; }

@@ -7,8 +7,14 @@
 set -euo pipefail
 bin=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
+# At 2 m/s every rung sticks (the ladder's top is reached); at 70 m/s the spheres of this study stick
+# at 4 r1 and lose more than half a body's mass at 6 r1 (mean f_gro 0.78 and 0.43 when written): a
+# bracket, bisected. Far above the paper's grid, but what the search decides on is the same mean
+# f_gro < 0.5, and these small fast runs are short.
 sed -e 's/^\[grid\]$/[grid]\nmode = "search"\nsearch_tolerance = 0.2/' -e 's/^"0.5" = .*$/"0.5" = [4, 6, 9]/' \
+    -e 's/^velocities_m_per_s = .*$/velocities_m_per_s = [2.0, 70.0]/' \
     -e 's/^name = .*$/name = "tiny_search"/' "$src/studies/tiny.toml" >"$w/search.toml"
+grep -q '^velocities_m_per_s = \[2.0, 70.0\]' "$w/search.toml" || { echo "test set-up: velocities not replaced"; exit 1; }
 grep -q '^mode = "search"' "$w/search.toml" || { echo "test set-up: no search mode in the study file"; exit 1; }
 
 "$bin" study run "$w/search.toml" -o "$w/s" --jobs 2 -q >"$w/run.log" 2>&1 || { echo "search study failed: $(tail -3 "$w/run.log")"; exit 1; }
@@ -20,6 +26,7 @@ ladder = [4.0, 6.0, 9.0]
 rows = sqlite3.connect(os.path.join(d, "results.sqlite")).execute(
     "SELECT v_m_per_s, radius_r1, AVG(f_gro), COUNT(*) FROM collisions GROUP BY v_m_per_s, radius_r1").fetchall()
 cols = {}
+bracketed = bisected = 0  # columns where the conditional checks below apply: they must happen
 for v, R, f, n in rows:
     assert n == 2, f"v {v} R {R}: {n} samples, want 2"
     cols.setdefault(v, {})[R] = f
@@ -30,11 +37,17 @@ for v, pts in cols.items():
     assert all(R < bounced[0] for R in rungs[:-1]) if bounced else True
     if bounced:
         assert rungs[-1] == bounced[0], f"v {v}: ran rungs above the first that bounced"
+        bracketed += len(rungs) >= 2
     extra = sorted(R for R in pts if R not in ladder)
     if extra:
         assert bounced and len(rungs) >= 2, f"v {v}: bisected without a bracket"
         assert all(rungs[-2] < R < rungs[-1] for R in extra), f"v {v}: bisection radii {extra} outside the bracket"
+        bisected += 1
     print(f"v {v}: visited {sorted(pts)} (means {[round(pts[R], 3) for R in sorted(pts)]})")
+# The study must exercise what is checked above: a column that stuck on a rung and bounced on the
+# next (a bracket), and a bisection inside it.
+assert bracketed >= 1, f"no column has a bracket (stuck, then bounced): the ladder checks tested nothing: {cols}"
+assert bisected >= 1, f"no column was bisected: the bisection checks tested nothing: {cols}"
 runs = glob.glob(os.path.join(d, "runs", "*", "summary.json"))
 assert runs and all(json.load(open(f))["early_end"]["mode"] == "on" for f in runs), "runs without early ends"
 r = json.load(open(os.path.join(d, "results.json")))

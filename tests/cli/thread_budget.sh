@@ -13,9 +13,12 @@ expect() {  # expect WHAT GOT WANTED
   [[ "$2" == "$3" ]] || { echo "$1: got '$2', expected '$3'"; exit 1; }
 }
 
-bench taskset -c 0
-expect "threads under taskset -c 0" "$(field "$w/b.json" "['threads']" )" 1
-expect "reason under taskset -c 0" "$(field "$w/b.json" "['threads_from']")" "affinity mask: 1 CPU"
+# One CPU of those this process may run on (CPU 0 need not be one of them: a cgroup or a batch
+# system's CPU set).
+cpu=$(python3 -c 'import os; print(min(os.sched_getaffinity(0)))')
+bench taskset -c "$cpu"
+expect "threads under taskset -c $cpu" "$(field "$w/b.json" "['threads']" )" 1
+expect "reason under taskset -c $cpu" "$(field "$w/b.json" "['threads_from']")" "affinity mask: 1 CPU"
 bench OMP_NUM_THREADS=3
 expect "threads with OMP_NUM_THREADS=3" "$(field "$w/b.json" "['threads']")" 3
 expect "reason with OMP_NUM_THREADS=3" "$(field "$w/b.json" "['threads_from']")" "OMP_NUM_THREADS=3"
@@ -36,8 +39,8 @@ expect "the user's wait policy" "$(field "$w/b.json" "['wait_policy']")" "OMP_WA
 # Shared cores: two threads held to one CPU wait on its run queue for each other; the governor
 # notices and tries a smaller team (whether it keeps it is a matter of speed, not tested here),
 # and the results are those of one thread. OMP_DYNAMIC=false keeps the team fixed.
-team_bench() { "${clean[@]}" "$@" taskset -c 0 "$bin" bench --json --monomers 3000 --steps 1500 --threads 2 >"$w/t.json"; }
-"${clean[@]}" taskset -c 0 "$bin" bench --json --monomers 3000 --steps 1500 --threads 1 >"$w/t1.json"
+team_bench() { "${clean[@]}" "$@" taskset -c "$cpu" "$bin" bench --json --monomers 3000 --steps 1500 --threads 2 >"$w/t.json"; }
+"${clean[@]}" taskset -c "$cpu" "$bin" bench --json --monomers 3000 --steps 1500 --threads 1 >"$w/t1.json"
 team_bench -u OMP_DYNAMIC
 trials=$(field "$w/t.json" "['team']['trials']")
 [[ $trials -ge 1 ]] || { echo "two threads on one CPU: the governor started no trial ($(field "$w/t.json" "['team']"))"; exit 1; }
