@@ -10,7 +10,7 @@ FUZZ_SECONDS ?= 600
 BIN := build/bin/dustagg
 JOBS ?= 2
 
-.PHONY: all deps build demo test bench validation fuzz clean
+.PHONY: all deps build demo test bench validation fuzz sanitize clean
 
 all: build
 
@@ -32,6 +32,15 @@ bench: build
 
 validation: build
 	@ctest --test-dir build -L validation --output-on-failure
+
+# The unit and physics tiers under the address and undefined-behaviour sanitizers (preset asan, in
+# build-asan; CUDA off: the sanitizers do not see device code). Any report fails the test.
+SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1 \
+                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+sanitize: deps
+	@cmake --preset asan -DDUSTAGG_CUDA=OFF >/dev/null
+	@cmake --build build-asan -j $(JOBS) --target test_unit test_physics
+	@$(SANITIZE_ENV) ctest --test-dir build-asan -L '^(unit|physics)$$' -j $(JOBS) --output-on-failure
 
 fuzz: deps
 	@./tools/ensure_deps.sh $(FUZZ_PACKAGES)
