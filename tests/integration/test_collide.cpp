@@ -4,12 +4,10 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
-#include <thread>
 
 #include <unistd.h>
 
@@ -20,6 +18,7 @@
 #include "dustagg/io/checkpoint_file.hpp"
 #include "dustagg/io/input_error.hpp"
 #include "stopping_stepper.hpp"
+#include "../physics/outcome_oracle.hpp"
 
 namespace fs = std::filesystem;
 using namespace dustagg;
@@ -151,7 +150,14 @@ TEST(Collide, HeadOnRunEndsEarlyWhereShadowModeSaysItWould) {
   std::atomic<bool> stop{false};
   CollisionConfig cfg = shadow_run_at_10_m_per_s(0);
   const fs::path full = fresh_dir("headon-full");
-  ASSERT_EQ(run_collision(cfg, inputs_for(path), full.string(), stop), RunStatus::Finished);
+  // The outcome at t_end by the test's own measure (docs/physics.md 8.1) on the state of the last
+  // sample, which the driver takes at t_end; and the outcome at each sample, by step.
+  const CollisionInputs in = inputs_for(path);
+  const std::size_t n1 = in.a.agg.size(), n2 = in.b.agg.size();
+  std::map<int64_t, tsupport::OracleOutcome> own;
+  CollisionCallbacks watch;
+  watch.sample = [&](const SeriesRow&, const Stepper& s) { own[s.step_count()] = tsupport::oracle_outcome(s, n1, n2); };
+  ASSERT_EQ(run_collision(cfg, in, full.string(), watch), RunStatus::Finished);
   cfg.early_end = EarlyEnd::On;
   const fs::path early = fresh_dir("headon-early");
   ASSERT_EQ(run_collision(cfg, inputs_for(path), early.string(), stop), RunStatus::Finished);
@@ -160,8 +166,20 @@ TEST(Collide, HeadOnRunEndsEarlyWhereShadowModeSaysItWould) {
   const auto& sh = a["early_end"];
   EXPECT_EQ(sh["mode"], "shadow");
   ASSERT_FALSE(sh["rule"].is_null()) << "no rule fired before t_end, so this tests nothing";
-  EXPECT_EQ(sh["outcome_at_stop"], a["outcome"]);
-  EXPECT_EQ(sh["outcome_at_t_end"], a["outcome"]);
+  ASSERT_FALSE(own.empty());
+  const auto& [last_step, at_t_end] = *own.rbegin();
+  EXPECT_EQ(last_step, a["steps"].get<int64_t>());
+  EXPECT_EQ(sh["outcome_at_t_end"], at_t_end.kind);
+  EXPECT_EQ(sh["f_gro_at_t_end"].get<double>(), at_t_end.f_gro);
+  EXPECT_EQ(a["outcome"], at_t_end.kind);
+  EXPECT_EQ(a["n_largest"].get<std::size_t>(), at_t_end.n_large);
+  // Where the rule fired, the outcome recorded is the one of that sample, and it is the outcome
+  // at t_end (the point of the early end).
+  ASSERT_TRUE(own.count(sh["steps_at_stop"].get<int64_t>()));
+  const tsupport::OracleOutcome& at_stop = own.at(sh["steps_at_stop"].get<int64_t>());
+  EXPECT_EQ(sh["outcome_at_stop"], at_stop.kind);
+  EXPECT_EQ(sh["f_gro_at_stop"].get<double>(), at_stop.f_gro);
+  EXPECT_EQ(at_stop.kind, at_t_end.kind);
   EXPECT_LT(sh["fraction_of_t_end"].get<double>(), 0.8);
   EXPECT_TRUE(b["ended_early"].get<bool>());
   EXPECT_EQ(b["config"]["early_end"], "on");
@@ -214,16 +232,15 @@ TEST(Collide, SameSeedSameSummaryAndResumeIsExact) {
   ASSERT_EQ(run_collision(short_config(3.0), inputs_for(path), again.string(), stop), RunStatus::Finished);
   EXPECT_EQ(physics_of(read_json(ref / "summary.json")), physics_of(read_json(again / "summary.json")));
 
-  // Interrupted part-way (as by SIGINT), then resumed with the same inputs.
+  // Interrupted part-way (as by SIGINT: the flag the signal handler sets, raised after 1000 of
+  // the run's ~2000 stretches, past the contact, by the stepper wrapper, not by a clock), then
+  // resumed with the same inputs.
   const fs::path cut = fresh_dir("cut");
   std::atomic<bool> stop_soon{false};
-  std::thread killer([&] {
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    stop_soon.store(true);
-  });
-  const RunStatus first = run_collision(short_config(3.0), inputs_for(path), cut.string(), stop_soon);
-  killer.join();
-  ASSERT_EQ(first, RunStatus::Interrupted) << "run finished before the interrupt; make it longer";
+  const auto cpu = [](System&& s) -> std::unique_ptr<Stepper> { return std::make_unique<System>(std::move(s)); };
+  const RunStatus first =
+      run_collision(short_config(3.0), inputs_for(path), cut.string(), stop_soon, tsupport::stopping_after(cpu, &stop_soon, 1000));
+  ASSERT_EQ(first, RunStatus::Interrupted) << "run finished before the interrupt";
   ASSERT_TRUE(fs::exists(cut / "checkpoint.bin"));
   ASSERT_FALSE(fs::exists(cut / "summary.json"));
   ASSERT_EQ(run_collision(short_config(3.0), inputs_for(path), cut.string(), stop), RunStatus::Finished);

@@ -56,8 +56,12 @@ TEST(PreparePipeline, CompressCutAndRelax) {
   const double p = p_sum / p_rows * mc.stress_unit_Pa, pc = compressive_strength(0.5, mc.E_roll_J, r1 * mc.delta_c_m);
   EXPECT_GT(p, pc / 2);
   EXPECT_LT(p, pc * 2);
+  // Compression pushes the aggregate into itself through the periodic faces: no part of it comes
+  // off (contacts that break under the damping are remade by the squeeze), so the cell is still one
+  // connected network, as the BCCA was.
   std::size_t ncomp = 0;
   component_labels(cell.size(), cell.contacts, &ncomp);
+  EXPECT_EQ(ncomp, 1u) << "the compressed cell fell apart into " << ncomp << " pieces";
   RecordProperty("cell_mean_coordination", std::to_string(z_end));
   RecordProperty("cell_pressure_over_pcomp", std::to_string(p / pc));
 

@@ -15,13 +15,13 @@
 #include <filesystem>
 #include <fstream>
 #include <numbers>
-#include <numeric>
 #include <vector>
 
 #include <unistd.h>
 
 #include "dustagg/collide/collision_run.hpp"
 #include "dustagg/prepare/cpe.hpp"
+#include "outcome_oracle.hpp"
 
 namespace fs = std::filesystem;
 using namespace dustagg;
@@ -67,22 +67,6 @@ fs::path fresh(const std::string& name) {
   const fs::path d = test_root() / name;
   fs::remove_all(d);
   return d;
-}
-
-// f_gro of a state by this test's own union-find over its contacts (8.1, A28).
-double own_f_gro(const Stepper& s, std::size_t n1, std::size_t n2) {
-  const std::size_t n = s.particles().size();
-  std::vector<std::size_t> parent(n);
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
-  auto root = [&](std::size_t a) {
-    while (parent[a] != a) a = parent[a] = parent[parent[a]];
-    return a;
-  };
-  for (const auto& [i, j] : s.contacts().pair) parent[root(static_cast<std::size_t>(i))] = root(static_cast<std::size_t>(j));
-  std::vector<std::size_t> size(n, 0);
-  for (std::size_t i = 0; i < n; ++i) ++size[root(i)];
-  const double n_large = static_cast<double>(*std::max_element(size.begin(), size.end()));
-  return (n_large - static_cast<double>(std::max(n1, n2))) / static_cast<double>(std::min(n1, n2));
 }
 
 }  // namespace
@@ -186,7 +170,7 @@ TEST(CollisionClock, FootnoteOutcomeIsMeasuredAtTheFootnoteTime) {
     cb.sample = [&](const SeriesRow&, const Stepper& s) { state = &s; };
     cb.stop = [&] {
       if (state && std::isnan(f_at_footnote) && state->time() >= t_footnote) {
-        f_at_footnote = own_f_gro(*state, n, n);
+        f_at_footnote = tsupport::oracle_outcome(*state, n, n).f_gro;
         t_seen = state->time();
       }
       return false;

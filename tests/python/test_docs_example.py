@@ -4,6 +4,8 @@ import re
 
 import pytest
 
+from conftest import assert_picture
+
 
 def blocks():
     with open(os.path.join(os.environ["DUSTAGG_SOURCE_DIR"], "docs", "python.md")) as f:
@@ -25,5 +27,5 @@ def test_worked_example_runs(tmp_path, monkeypatch):
             exec(compile(code, f"docs/python.md block {k + 1}", "exec"), ns)
         except Exception as e:  # noqa: BLE001 - name the block that failed
             pytest.fail(f"docs/python.md block {k + 1} failed: {e!r}")
-    assert os.path.getsize(tmp_path / "energy.png") > 10000
+    assert_picture(str(tmp_path / "energy.png"))
     assert ns["run_py"].summary["f_gro"] == ns["run"].summary["f_gro"]

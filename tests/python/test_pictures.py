@@ -1,5 +1,5 @@
 """The pictures: what they are drawn from (checked against the run's own books) and that they
-are written as real PNG images."""
+are real pictures: PNG images of the expected size, not blank, every panel drawn."""
 import os
 import shutil
 import subprocess
@@ -10,9 +10,7 @@ import pytest
 import dustagg
 from dustagg import figures
 from dustagg.figures import plt
-from conftest import dustagg_bin
-
-PNG = b"\x89PNG\r\n\x1a\n"
+from conftest import assert_picture, dustagg_bin
 
 
 def test_pull_dissipation_is_the_runs_E_dis_pull(cli_run):
@@ -72,13 +70,13 @@ def test_cli_render_refuses_bad_input(tmp_path, cli_run, sphere):
 
 
 def test_cli_render_draws_and_bad_input_keeps_a_picture(tmp_path, cli_run, sphere):
-    for src, name in ((cli_run, "run.png"), (sphere, "agg.png")):
+    # A run: 3 x 3 panels of 15 x 13 inches at 100 dpi; an aggregate: 3 panels of 16 x 5.4 inches
+    # (python/dustagg/render.py). Each panel must hold something.
+    for src, name, size, grid in ((cli_run, "run.png", (1500, 1300), (3, 3)), (sphere, "agg.png", (1600, 540), (1, 3))):
         out = str(tmp_path / name)
         r = subprocess.run([dustagg_bin(), "render", src, "-o", out], capture_output=True, text=True)
         assert r.returncode == 0, r.stderr
-        with open(out, "rb") as f:
-            assert f.read(8) == PNG
-        assert os.path.getsize(out) > 20000
+        assert_picture(out, size=size, grid=grid)
         assert not os.path.exists(out + ".tmp.png")
     before = (tmp_path / "run.png").read_bytes()
     r = subprocess.run([dustagg_bin(), "render", str(tmp_path / "nothing"), "-o", str(tmp_path / "run.png")])

@@ -5,6 +5,7 @@ import re
 import pytest
 
 import dustagg
+from conftest import assert_picture
 
 
 @pytest.fixture(scope="module")
@@ -35,7 +36,7 @@ def test_report_has_the_pictures(study):
         page = f.read()
     for name in ("snapshots", "snapshot_views", "dissipation_channels", "dissipation_pull", "bcca_vs_cpe", "m_v1_vs_P_comp"):
         p = os.path.join(study.path, "report", name + ".png")
-        assert os.path.getsize(p) > 20000, name
+        assert_picture(p, grid=(2, 2))
         caption = re.search(rf"<img src='report/{name}.png'[^>]*><figcaption>(.*?)</figcaption>", page, flags=re.S)
         assert caption, name
         if name.startswith(("snapshot", "dissipation")):

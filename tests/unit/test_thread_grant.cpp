@@ -69,8 +69,9 @@ TEST(ThreadGrant, AGrantSentBeforeTheHandlerWaitsForIt) {
   if (child == 0) {
     const sigset_t grant = thread_grant_mask();
     pthread_sigmask(SIG_BLOCK, &grant, nullptr);  // as the runner spawns a task
+    // A signal a one-thread process sends itself while blocking it is pending when sigqueue
+    // returns: nothing to wait for before looking.
     if (!send_thread_grant(getpid(), 5)) _exit(10);
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (granted_threads() != 0) _exit(11);  // delivered while blocked
     sigset_t pending;
     sigpending(&pending);
@@ -84,12 +85,23 @@ TEST(ThreadGrant, AGrantSentBeforeTheHandlerWaitsForIt) {
   EXPECT_EQ(WEXITSTATUS(status), 0) << "10: not sent, 11: delivered while blocked, 12: not pending, 13: not applied";
 }
 
-// A signal without a value (kill -RTMIN by hand) is not a grant.
+// A signal without a value (kill -RTMIN by hand) is not a grant. In a forked child, which has one
+// thread: a signal it sends itself, unblocked, is delivered before kill() returns (POSIX), so the
+// child knows without waiting that the plain kill was handled, and that a real grant then is.
 TEST(ThreadGrant, ASignalWithoutAValueIsIgnored) {
-  GrantScope scope;
-  accept_thread_grants();
-  set_granted_threads(4);
-  ASSERT_EQ(kill(getpid(), thread_grant_signal()), 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_EQ(granted_threads(), 4) << "a plain kill (value 0) was taken as a grant";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    accept_thread_grants();
+    set_granted_threads(4);
+    if (kill(getpid(), thread_grant_signal()) != 0) _exit(10);
+    if (granted_threads() != 4) _exit(11);  // a plain kill (value 0) taken as a grant
+    if (!send_thread_grant(getpid(), 6)) _exit(12);
+    _exit(granted_threads() == 6 ? 0 : 13);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status)) << "the child died of a signal: " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "10: not sent, 11: a plain kill was taken as a grant, 12: grant not sent, "
+                                       "13: the handler did not apply a grant sent after it";
 }
