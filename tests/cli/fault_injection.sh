@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Fault injection (issue 17, docs/reliability.md): a study killed with SIGKILL (its whole process
-# group, as a node failure would) at seeded random moments several times, then resumed, gives the
+# group, as a node failure would) in four of its tasks, one after another, then resumed, gives the
 # results of an uninterrupted run with no lost, duplicated or corrupt rows; a full disk (a file
 # size limit) gives one clear error and leaves every earlier output intact; a damaged checkpoint is
 # refused and the run continues from the previous one or starts over, saying so, to the same bits.
@@ -9,7 +9,6 @@ bin=$1; src=$2
 w=$(mktemp -d); trap 'rm -rf "$w"' EXIT
 fail=0
 note() { echo "FAIL: $*"; fail=1; }
-RANDOM=17
 data_block() { /usr/bin/python3 - "$1" <<'PY'
 import hashlib, struct, sys
 raw = open(sys.argv[1], "rb").read(); n = struct.unpack_from("<Q", raw, 18)[0]
@@ -21,20 +20,21 @@ PY
 sed -e 's/^samples = 2/samples = 1/' -e 's/^velocities_m_per_s = .*/velocities_m_per_s = [2.0, 12.0]/' \
     -e 's/^"0.5" = .*/"0.5" = [5]/' -e 's/^name = "tiny"/name = "kill"/' "$src/studies/tiny.toml" >"$w/kill.toml"
 physics() { cut -d, -f1-14 "$1/results.csv"; }
-t0=$(date +%s.%N)
 "$bin" study run "$w/kill.toml" -o "$w/straight" --jobs 1 -q >"$w/straight.log" 2>&1 || { echo "FAIL: study run: $(tail -3 "$w/straight.log")"; exit 1; }
-t1=$(date +%s.%N)
-# The moments are fractions (5-30%) of the uninterrupted run's wall time, so that the kills land
-# inside the study on a fast machine as on a slow one (a resumed study has less left to do).
+# Where the kills land is decided by the study's own events, not by a clock: attempt k is killed as
+# soon as its study starts task k + 1 (the runner opens the task's log), so the four kills land in
+# four different tasks (compress, sphere, and both collisions; bcca done before the first), on a
+# fast machine as on a slow one. Each attempt resumes what the previous one left.
+tasks_started() { compgen -G "$w/killed/logs/*.log" | wc -l; }
 kills=0
 for k in 1 2 3 4; do
   setsid "$bin" study run "$w/kill.toml" -o "$w/killed" --jobs 1 -q >>"$w/killed.log" 2>&1 & pid=$!
-  sleep "$(awk -v a="$t0" -v b="$t1" -v r=$((RANDOM % 1000)) 'BEGIN { printf "%.3f", (b - a) * (0.05 + 0.25 * r / 1000) }')"
+  until [[ $(tasks_started) -gt $k ]]; do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
   if kill -0 $pid 2>/dev/null; then kill -KILL -- -$pid 2>/dev/null; kills=$((kills + 1)); fi
   wait $pid 2>/dev/null
 done
 "$bin" study run "$w/kill.toml" -o "$w/killed" --jobs 1 -q >>"$w/killed.log" 2>&1 || note "study resume after SIGKILL failed: $(tail -3 "$w/killed.log")"
-[[ $kills -ge 2 ]] || note "only $kills of 4 runs were still going when killed: the check did not interrupt the study"
+[[ $kills -eq 4 ]] || note "only $kills of 4 runs were still going when killed: the check did not interrupt the study"
 diff <(physics "$w/straight") <(physics "$w/killed") >/dev/null || note "study killed $kills times and resumed differs from the uninterrupted run"
 rows=$(sqlite3 "$w/killed/results.sqlite" 'SELECT COUNT(*) FROM collisions')
 distinct=$(sqlite3 "$w/killed/results.sqlite" 'SELECT COUNT(*) FROM (SELECT DISTINCT phi, radius_r1, v_m_per_s, sample FROM collisions)')
