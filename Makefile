@@ -20,7 +20,7 @@ FUZZ_SECONDS ?= 600
 BIN := build/bin/dustagg
 JOBS ?= 2
 
-.PHONY: all deps configure build demo test bench validation fuzz reference clean
+.PHONY: all deps configure build demo test bench validation fuzz sanitize reference clean
 
 all: build
 
@@ -65,6 +65,15 @@ $(PARAVIEW_PYTHON):
 	@./tools/ensure_deps.sh $(VALIDATION_PACKAGES)
 	@d=$$(mktemp -d) && chmod 755 $$d && (cd $$d && apt-get download -qq python3-paraview) && dpkg-deb -x $$d/python3-paraview_*.deb $@.tmp \
 	  && rm -rf $$d && mv $@.tmp $@
+
+# The unit and physics tiers under the address and undefined-behaviour sanitizers (preset asan, in
+# build-asan; CUDA off: the sanitizers do not see device code). Any report fails the test.
+SANITIZE_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1 \
+                UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+sanitize: deps
+	@cmake --preset asan -DDUSTAGG_CUDA=OFF >/dev/null
+	@cmake --build build-asan -j $(JOBS) --target test_unit test_physics
+	@$(SANITIZE_ENV) ctest --test-dir build-asan -L '^(unit|physics)$$' -j $(JOBS) --output-on-failure
 
 fuzz: deps
 	@./tools/ensure_deps.sh $(FUZZ_PACKAGES)
