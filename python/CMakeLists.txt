@@ -27,7 +27,7 @@ find_package(pybind11 CONFIG REQUIRED)
 # bench state hash is unchanged).
 set_target_properties(dustagg_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(dustagg_core PRIVATE -fno-semantic-interposition)
-pybind11_add_module(dustagg_python_core MODULE bindings/core_module.cpp)
+pybind11_add_module(dustagg_python_core MODULE bindings/core_module.cpp bindings/stats_bindings.cpp)
 target_link_libraries(dustagg_python_core PRIVATE dustagg_core)
 set_target_properties(dustagg_python_core PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${DUSTAGG_PYTHON_OUT}/dustagg)

@@ -1,4 +1,5 @@
-// dustagg._core: the library's collision (collide/collision_run) called from Python in-process,
+// dustagg._core: the library's collision (collide/collision_run) called from Python in-process
+// (and the study's statistics, stats_bindings.cpp),
 // the same function `dustagg collide` calls, so the same inputs and seed give the same run.
 // The run goes on a worker thread while this thread watches for Ctrl-C: an interrupt
 // checkpoints the run (rerun the same call to resume) and raises KeyboardInterrupt.
@@ -18,6 +19,7 @@
 #include "dustagg/io/manifest.hpp"
 #include "dustagg/tasks/console.hpp"
 #include "dustagg/version.hpp"
+#include "stats_bindings.hpp"
 
 namespace py = pybind11;
 
@@ -100,4 +102,5 @@ PYBIND11_MODULE(_core, m) {
       .def_readwrite("progress", &dustagg::CollisionConfig::progress);
   m.def("collide", &collide, py::arg("a"), py::arg("b"), py::arg("output"), py::arg("config"), py::arg("command"),
         "Runs (or resumes) one collision into the directory output; True when finished.");
+  dustagg::bind_stats(m);
 }
