@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "dustagg/engine/thread_budget.hpp"
+#include "dustagg/io/progress_line.hpp"
 #include "dustagg/study/schedule.hpp"
 #include "dustagg/study/thread_grant.hpp"
 
@@ -85,6 +86,8 @@ int wait_for(pid_t pid) {
   return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
 }
 
+using Clock = std::chrono::steady_clock;
+
 struct Scheduler {
   std::vector<StudyTask> tasks;
   std::vector<int> state;  // 0 waiting, 1 running, 2 done, 3 failed, 4 blocked by a failure
@@ -137,29 +140,56 @@ struct Scheduler {
     return -1;
   }
   std::size_t count(int s) const { std::size_t n = 0; for (int x : state) n += (x == s); return n; }
+  // When this run started each task, and how long each that finished took: the ETA's pace.
+  std::map<std::string, Clock::time_point> started;
+  std::map<std::string, double> took_s;
+  void mark_started(std::size_t k) { state[k] = 1; started[tasks[k].id] = Clock::now(); }
+  void mark_finished(std::size_t k) {
+    const auto it = started.find(tasks[k].id);
+    if (it != started.end()) took_s[tasks[k].id] = std::chrono::duration<double>(Clock::now() - it->second).count();
+  }
+  std::vector<EtaTask> eta_tasks(Clock::time_point now) const {
+    std::vector<EtaTask> e(tasks.size());
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      e[i].stage = tasks[i].stage;
+      e[i].work = estimated_work(tasks[i], tasks);
+      e[i].deps = tasks[i].deps;
+      const auto it = started.find(tasks[i].id);
+      const auto took = took_s.find(tasks[i].id);
+      if (state[i] == 0) e[i].state = EtaState::Waiting;
+      else if (state[i] == 1 && it != started.end()) {
+        e[i].state = EtaState::Running;
+        e[i].seconds = std::chrono::duration<double>(now - it->second).count();
+      } else if (state[i] == 2 && took != took_s.end()) {
+        e[i].state = EtaState::Finished;
+        e[i].seconds = took->second;
+      } else e[i].state = EtaState::Other;
+    }
+    return e;
+  }
 };
 
+// The [study] line: tasks done, running and failed, the time since this run started and the ETA
+// of study_eta_s (study/schedule.hpp) over the scheduler's estimates and the pace measured here.
 class Progress {
  public:
-  Progress(std::size_t done_before, bool on) : before_(done_before), on_(on) {}
-  void update(std::size_t total, std::size_t done, std::size_t running, std::size_t failed, bool force = false) {
+  Progress(bool on, int slots) : on_(on), slots_(slots) {}
+  void update(const Scheduler& s, std::size_t running, bool force = false) {
     if (!on_) return;
-    const auto now = std::chrono::steady_clock::now();
+    const auto now = Clock::now();
     if (!force && std::chrono::duration<double>(now - last_).count() < (isatty(2) ? 1.0 : 20.0)) return;
     last_ = now;
     const double el = std::chrono::duration<double>(now - t0_).count();
-    const std::size_t newly = done - before_;
-    const double eta = newly ? el / newly * (total - done) : -1;
-    fmt::print(stderr, "{}[study] {}/{} tasks done, {} running, {} failed, elapsed {:.0f} s, ETA {}{}", isatty(2) ? "\r" : "",
-               done, total, running, failed, el, eta < 0 ? std::string("?") : fmt::format("{:.0f} s", eta),
+    fmt::print(stderr, "{}[study] {}/{} tasks done, {} running, {} failed, elapsed {}, ETA {}{}", isatty(2) ? "\r" : "",
+               s.count(2), s.tasks.size(), running, s.count(3), format_duration(el), format_duration(study_eta_s(s.eta_tasks(now), slots_)),
                isatty(2) ? "   " : "\n");
   }
   void finish() { if (on_ && isatty(2)) fmt::print(stderr, "\n"); }
 
  private:
-  std::size_t before_;
   bool on_;
-  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now(), last_{};
+  int slots_;
+  Clock::time_point t0_ = Clock::now(), last_{};
 };
 
 RunnerReport report_of(const Scheduler& s, std::size_t done_before) {
@@ -185,7 +215,7 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
                                const Replanner& replan) {
   Scheduler s(tasks);
   const std::size_t before = s.count(2);
-  Progress prog(before, opt.progress);
+  Progress prog(opt.progress, opt.jobs);
   struct Running {
     std::string id;
     int team = 0;       // threads granted now (its share until something is lent)
@@ -222,11 +252,11 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
       const auto k = static_cast<std::size_t>(i);
       const pid_t pid = spawn_task(s.tasks[k].id, opt, share);
       if (pid < 0) { s.state[k] = 3; continue; }
-      s.state[k] = 1;
+      s.mark_started(k);
       running[pid] = Running{s.tasks[k].id, base, s.priority[k]};
     }
     if (!stop.load()) grant(static_cast<int>(running.size()) >= opt.jobs && s.best_ready() >= 0);
-    prog.update(s.tasks.size(), s.count(2), running.size(), s.count(3));
+    prog.update(s, running.size());
     if (stop.load() && !interrupted) {
       interrupted = true;
       // Each task checkpoints on SIGTERM and resumes on the next `study run`.
@@ -248,9 +278,10 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
     const auto k = static_cast<std::size_t>(i);
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0 && task_done(s.tasks[k]);
     s.state[k] = ok ? 2 : (interrupted ? 0 : 3);
+    if (ok) s.mark_finished(k);
     if (ok && !stop.load()) s.renew(replan, it_id);
   }
-  prog.update(s.tasks.size(), s.count(2), 0, s.count(3), true);
+  prog.update(s, 0, true);
   prog.finish();
   RunnerReport r = report_of(s, before);
   r.interrupted = interrupted;
@@ -296,7 +327,7 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
   }
   Scheduler s(tasks);
   const std::size_t before = s.count(2);
-  Progress prog(before, opt.progress);
+  Progress prog(opt.progress, size - 1);
   std::vector<int> idle;
   std::map<int, std::string> assigned;  // worker rank -> the id of its task
   int quit_sent = 0;
@@ -310,6 +341,7 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
       const long i = s.index_of(id);
       const bool ok = i >= 0 && msg[1] == 0 && task_done(s.tasks[static_cast<std::size_t>(i)]);
       if (i >= 0) s.state[static_cast<std::size_t>(i)] = ok ? 2 : 3;
+      if (ok) s.mark_finished(static_cast<std::size_t>(i));
       if (ok && !stop.load()) s.renew(replan, id);
     }
     idle.push_back(st.MPI_SOURCE);
@@ -318,7 +350,7 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
       const long i = stop.load() ? -1 : s.best_ready();
       if (i >= 0) {
         const auto k = static_cast<std::size_t>(i);
-        s.state[k] = 1;
+        s.mark_started(k);
         const std::string& id = s.tasks[k].id;
         MPI_Send(id.data(), static_cast<int>(id.size()), MPI_CHAR, idle.back(), kWork, MPI_COMM_WORLD);
         assigned[idle.back()] = id;
@@ -331,9 +363,9 @@ RunnerReport run_tasks_mpi(const std::vector<StudyTask>& tasks, const RunnerOpti
       }
       break;
     }
-    prog.update(s.tasks.size(), s.count(2), assigned.size(), s.count(3));
+    prog.update(s, assigned.size());
   }
-  prog.update(s.tasks.size(), s.count(2), 0, s.count(3), true);
+  prog.update(s, 0, true);
   prog.finish();
   RunnerReport r = report_of(s, before);
   r.interrupted = stop.load();

@@ -1,6 +1,8 @@
 #include "dustagg/study/schedule.hpp"
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -83,6 +85,45 @@ std::vector<int> granted_teams(int pool, int base, const std::vector<double>& wo
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return work[a] > work[b]; });
   for (int k = 0; k < spare % static_cast<int>(n); ++k) ++team[order[static_cast<std::size_t>(k)]];
   return team;
+}
+
+double study_eta_s(const std::vector<EtaTask>& tasks, int slots) {
+  constexpr std::size_t kStages = 4;
+  const auto stage_index = [](Stage st) { return static_cast<std::size_t>(st); };
+  std::array<double, kStages> stage_s{}, stage_work{};
+  double steps_s = 0, steps_work = 0;  // the stages whose work is in particle-steps
+  for (const EtaTask& t : tasks) {
+    if (t.state != EtaState::Finished || !(t.work > 0)) continue;
+    stage_s[stage_index(t.stage)] += t.seconds;
+    stage_work[stage_index(t.stage)] += t.work;
+    if (t.stage != Stage::Bcca) { steps_s += t.seconds; steps_work += t.work; }
+  }
+  const auto pace = [&](Stage st) {
+    const std::size_t k = stage_index(st);
+    if (stage_work[k] > 0) return stage_s[k] / stage_work[k];
+    if (st != Stage::Bcca && steps_work > 0) return steps_s / steps_work;
+    return std::numeric_limits<double>::quiet_NaN();
+  };
+  const std::size_t n = tasks.size();
+  std::vector<double> left(n, 0);
+  double total = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const EtaTask& t = tasks[i];
+    if (t.state != EtaState::Waiting && t.state != EtaState::Running) continue;
+    left[i] = t.work * pace(t.stage);
+    if (t.state == EtaState::Running) left[i] = std::max(0.0, left[i] - t.seconds);
+    total += left[i];
+  }
+  if (!std::isfinite(total)) return std::numeric_limits<double>::quiet_NaN();
+  // The longest chain left: from the end of the plan back (dependencies are listed first).
+  std::vector<double> chain(left);
+  double longest = 0;
+  for (std::size_t i = n; i-- > 0;) {
+    longest = std::max(longest, chain[i]);
+    for (std::size_t d : tasks[i].deps)
+      if (d < i) chain[d] = std::max(chain[d], left[d] + chain[i]);
+  }
+  return std::max(total / std::max(1, slots), longest);
 }
 
 }  // namespace dustagg

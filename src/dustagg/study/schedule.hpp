@@ -28,4 +28,29 @@ std::vector<double> critical_path_work(const std::vector<StudyTask>& tasks);
 // than nowhere: the engine's results do not depend on its team.
 std::vector<int> granted_teams(int pool, int base, const std::vector<double>& work, bool task_waiting);
 
+// ---- The study's ETA (the one of the [study] progress line, study/runner.cpp) -----------------
+
+// Where a task stands for the ETA. Other: no time ahead and no pace to learn from (done before
+// this run, failed, or waiting behind a failure).
+enum class EtaState { Waiting, Running, Finished, Other };
+
+struct EtaTask {
+  Stage stage = Stage::Collide;
+  double work = 0;  // estimated_work
+  EtaState state = EtaState::Waiting;
+  double seconds = 0;  // Running: since it started; Finished: how long it ran (start to end)
+  std::vector<std::size_t> deps;  // indices of the tasks it waits for (listed before it)
+};
+
+// Seconds until every task is done: each task left takes its estimated work at its stage's pace,
+// the seconds its stage's tasks finished in this run took per unit of estimated work (the
+// estimates are only good to a factor of a few: the pace measured puts them in seconds, and a
+// collision's early end or a sphere's longer relaxation into it). A stage with no finished task
+// yet takes the pace of every finished task whose work is counted in particle-steps (all but the
+// BCCAs, whose estimate is their monomers). A running task has the time it has run already
+// behind it. The study then needs its slots' share of the seconds left, and never less than the
+// longest chain of tasks left (a chain runs one task after another). NaN ("not known yet")
+// until a task this pace can be taken from has finished.
+double study_eta_s(const std::vector<EtaTask>& tasks, int slots);
+
 }  // namespace dustagg
