@@ -169,27 +169,25 @@ struct Scheduler {
   }
 };
 
-// The [study] line: tasks done, running and failed, the time since this run started and the ETA
-// of study_eta_s (study/schedule.hpp) over the scheduler's estimates and the pace measured here.
+// The study's progress line (io/progress_line.hpp, as every long command's): tasks done, running
+// and failed, the time since this run started and the ETA of study_eta_s (study/schedule.hpp)
+// over the scheduler's estimates and the pace measured here.
 class Progress {
  public:
   Progress(bool on, int slots) : on_(on), slots_(slots) {}
   void update(const Scheduler& s, std::size_t running, bool force = false) {
     if (!on_) return;
-    const auto now = Clock::now();
-    if (!force && std::chrono::duration<double>(now - last_).count() < (isatty(2) ? 1.0 : 20.0)) return;
-    last_ = now;
-    const double el = std::chrono::duration<double>(now - t0_).count();
-    fmt::print(stderr, "{}[study] {}/{} tasks done, {} running, {} failed, elapsed {}, ETA {}{}", isatty(2) ? "\r" : "",
-               s.count(2), s.tasks.size(), running, s.count(3), format_duration(el), format_duration(study_eta_s(s.eta_tasks(now), slots_)),
-               isatty(2) ? "   " : "\n");
+    line_.update(fmt::format("{}/{} tasks done, {} running, {} failed, elapsed {}, ETA {}", s.count(2), s.tasks.size(), running,
+                             s.count(3), format_duration(line_.elapsed_s()),
+                             format_duration(study_eta_s(s.eta_tasks(Clock::now()), slots_))),
+                 force);
   }
-  void finish() { if (on_ && isatty(2)) fmt::print(stderr, "\n"); }
+  void finish() { if (on_) line_.finish(); }
 
  private:
   bool on_;
   int slots_;
-  Clock::time_point t0_ = Clock::now(), last_{};
+  ProgressLine line_{"study"};
 };
 
 RunnerReport report_of(const Scheduler& s, std::size_t done_before) {
