@@ -15,11 +15,13 @@ double ProgressLine::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
+bool ProgressLine::due() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count() >= (tty_ ? 1.0 : 30.0);
+}
+
 void ProgressLine::update(const std::string& text, bool force) {
-  const auto now = std::chrono::steady_clock::now();
-  const double since = std::chrono::duration<double>(now - last_).count();
-  if (!force && since < (tty_ ? 1.0 : 30.0)) return;
-  last_ = now;
+  if (!force && !due()) return;
+  last_ = std::chrono::steady_clock::now();
   if (tty_) {
     fmt::print(stderr, "\r{}: {}\x1b[K", name_, text);
     dirty_ = true;

@@ -11,6 +11,8 @@ class ProgressLine {
  public:
   explicit ProgressLine(std::string name);
   void update(const std::string& text, bool force = false);
+  // Whether update would write now: a caller whose text is costly to make asks first.
+  bool due() const;
   void finish();
   double elapsed_s() const;
 

@@ -181,7 +181,7 @@ class Progress {
  public:
   Progress(bool on, int slots) : on_(on), slots_(slots) {}
   void update(const Scheduler& s, std::size_t running, bool force = false) {
-    if (!on_) return;
+    if (!on_ || (!force && !line_.due())) return;
     line_.update(fmt::format("{}/{} tasks done, {} running, {} failed, elapsed {}, ETA {}", s.count(2), s.tasks.size(), running,
                              s.count(3), format_duration(line_.elapsed_s()),
                              format_duration(study_eta_s(s.eta_tasks(Clock::now()), slots_))),
@@ -267,7 +267,13 @@ RunnerReport run_tasks_locally(const std::vector<StudyTask>& tasks, const Runner
     }
     if (running.empty()) break;
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid == 0) {
+      // None has ended: a short wait and round again, so that the progress line (its ETA counts
+      // down while a long task runs) and an interrupt are seen between the tasks' ends.
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      continue;
+    }
     if (pid < 0) {
       if (errno == EINTR) continue;
       break;
