@@ -37,7 +37,7 @@ if(NOT Python_Development.Module_FOUND OR NOT pybind11_FOUND)
                  "(python3-dev, pybind11-dev)")
   return()
 endif()
-pybind11_add_module(dustagg_python_core MODULE bindings/core_module.cpp)
+pybind11_add_module(dustagg_python_core MODULE bindings/core_module.cpp bindings/stats_bindings.cpp)
 target_link_libraries(dustagg_python_core PRIVATE dustagg_core)
 set_target_properties(dustagg_python_core PROPERTIES OUTPUT_NAME _core
                       LIBRARY_OUTPUT_DIRECTORY ${DUSTAGG_PYTHON_OUT}/dustagg)
