@@ -12,6 +12,18 @@ foreach(rel ${_py_sources} dustagg_io.py)
                      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${rel})
   list(APPEND _py_outputs ${DUSTAGG_PYTHON_OUT}/${rel})
 endforeach()
+# The report's 3-D viewer, bundled by `make deps` (npm; python/dustagg/report/web) before CMake
+# configures: copied beside the package's report modules, which look for it there. Without it the
+# report says "No 3-D view" and still completes.
+set(_viewer_bundle dustagg/report/web/dist/dustagg-viewer.js)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_viewer_bundle})
+  add_custom_command(OUTPUT ${DUSTAGG_PYTHON_OUT}/${_viewer_bundle}
+                     COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${_viewer_bundle} ${DUSTAGG_PYTHON_OUT}/${_viewer_bundle}
+                     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_viewer_bundle})
+  list(APPEND _py_outputs ${DUSTAGG_PYTHON_OUT}/${_viewer_bundle})
+else()
+  message(STATUS "dustagg: the report's 3-D viewer is not bundled (make deps runs npm for it)")
+endif()
 add_custom_target(dustagg_python ALL DEPENDS ${_py_outputs})
 
 # The bindings link the core library into a shared module, so the core is compiled as
