@@ -16,8 +16,11 @@ endfunction()
 dustagg_test_tier(unit)
 dustagg_test_tier(physics)
 dustagg_test_tier(integration)
-# The CUDA backend against the CPU (label gpu: needs a GPU, so not in the default `make test`;
-# bench/gpu_check.sh runs it).
+# The GPU path's kernels on the host (engine/host_kernel_stepper.hpp), in every build and run.
+dustagg_test_tier(kernels)
+target_link_libraries(test_kernels PRIVATE dustagg_backend)
+# The CUDA backend against the CPU (label gpu: each test skips, saying why, where no CUDA device
+# can be used; bench/gpu_check.sh runs them where one can).
 if(DUSTAGG_CUDA)
   dustagg_test_tier(gpu)
   target_link_libraries(test_gpu PRIVATE dustagg_backend)

@@ -1,8 +1,8 @@
 // The drivers on the CUDA backend (through the backend seam, engine/stepper.hpp): `collide
 // --device gpu` gives the CPU engine's run bit for bit and a run cut on the GPU continues on the
 // CPU; a compression (the box moved before every step by CudaStepper::run_with_box, a hold,
-// damping) and a relaxation give the CPU engine's cells. Label `gpu`: needs a CUDA device;
-// without one these fail, they do not skip.
+// damping) and a relaxation give the CPU engine's cells. Label `gpu`: skipped, with the reason,
+// where no CUDA device can be used.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -19,6 +19,7 @@
 #include "dustagg/prepare/relax.hpp"
 #include "dustagg/collide/collision_run.hpp"
 #include "../integration/stopping_stepper.hpp"
+#include "gpu_available.hpp"
 
 namespace fs = std::filesystem;
 using namespace dustagg;
@@ -40,6 +41,7 @@ std::string bytes_of(const fs::path& p) {
 }  // namespace
 
 TEST(CudaDrivers, CollisionEqualsTheCpuAndContinuesOnIt) {
+  DUSTAGG_SKIP_WITHOUT_GPU();
   const fs::path root = fs::temp_directory_path() / ("dustagg-test-gpu-collide-" + std::to_string(::getpid()));
   fs::remove_all(root);
   fs::create_directories(root);
@@ -84,6 +86,7 @@ TEST(CudaDrivers, CollisionEqualsTheCpuAndContinuesOnIt) {
 }
 
 TEST(CudaDrivers, CompressionAndRelaxationEqualTheCpu) {
+  DUSTAGG_SKIP_WITHOUT_GPU();
   const MaterialConstants mc = derive_constants(Material::ice());
   const BccaResult b = build_bcca({512, 4}, mc.r1);
   const Aggregate cell0 = make_initial_cell(b.agg, mc.r1);

@@ -1,9 +1,9 @@
 // The CUDA backend against the CPU: the reference stepper (engine/reference_stepper.hpp) step by
-// step, bit for bit, on scenarios with slips, breaking and creation (a fast collision) and with
-// periodic moving boundaries and relaxation damping (a compression); the CPU engine on the
-// first 100 steps of a ~10^4-monomer bench collision (every force and torque), and after 2e4
-// steps (outcome and energy books). Label `gpu`: needs a CUDA device (bench/gpu_check.sh); without
-// one these tests fail, they do not skip.
+// step, bit for bit, on the scenarios of tests/kernels (which runs them on the host's execution
+// space in every CI run): slips, breaking and creation (a fast collision), periodic moving
+// boundaries and relaxation damping (a compression); the CPU engine on the first 100 steps of a
+// ~10^4-monomer bench collision (every force and torque), and after 2e4 steps (outcome and energy
+// books). Label `gpu`: skipped, with the reason, where no CUDA device can be used.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,85 +13,36 @@
 #include <string>
 #include <utility>
 
-#include "../physics/bitwise.hpp"
-#include "../physics/helpers.hpp"
+#include "../kernels/kernel_scenarios.hpp"
 #include "dustagg/backend/stepper_state.hpp"
-#include "dustagg/prepare/compress.hpp"
-#include "dustagg/collide/bench_scenario.hpp"
 #include "dustagg/collide/outcome.hpp"
 #include "dustagg/cuda/cuda_stepper.hpp"
-#include "dustagg/engine/reference_stepper.hpp"
+#include "gpu_available.hpp"
 
 namespace {
 
 using namespace dustagg;
+using tsupport::bench_collision;
 
-// The bench collision (two CPE spheres at phi ~ 0.4) at `v_m_s`.
-System bench_collision(std::size_t per_body, double v_m_s) {
-  const MaterialConstants c = derive_constants(Material::ice());
-  BenchScenario sc;
-  sc.monomers_per_body = per_body;
-  sc.v_rel_m_s = v_m_s;
-  return make_system(make_bench_collision(sc, c), ContactParams::from(c), 0.1);
-}
-
-// Steps the GPU and the reference side by side, comparing the whole state after every step;
-// stops at the first difference. rate_per_step: compression of a periodic cell (moving box).
 void compare_with_reference(const System& sys, int steps, double rate_per_step = 0) {
-  ReferenceStepper ref(sys);
   CudaStepper gpu(sys);
-  const double L0 = sys.box().L;
-  for (int k = 1; k <= steps; ++k) {
-    if (rate_per_step != 0) {
-      const double L = L0 * std::exp(-rate_per_step * k), Ldot = -rate_per_step / sys.dt() * L;
-      ref.set_box(L, Ldot);
-      gpu.set_box(L, Ldot);
-    }
-    ref.step();
-    gpu.run(1);
-    tsupport::expect_same_state(gpu, ref);
-    if (::testing::Test::HasFailure()) {
-      ADD_FAILURE() << "first difference at step " << k;
-      return;
-    }
-  }
+  tsupport::compare_with_reference(sys, steps, rate_per_step, {&gpu}, [](int) {});
 }
-
-ChannelEnergy all_dissipation(const Stepper& s) { return energy_books(s).dissipated; }
 
 TEST(CudaStepper, FastCollisionBitForBitWithTheReference) {
+  DUSTAGG_SKIP_WITHOUT_GPU();
   const System sys = bench_collision(300, 40.0);
-  ReferenceStepper probe(sys);
-  probe.run(600);
-  const ChannelEnergy d = all_dissipation(probe);
-  // The scenario must exercise slips in every channel and breaking, or this tests less than it says.
-  ASSERT_GT(d.slide, 0.0);
-  ASSERT_GT(d.roll, 0.0);
-  ASSERT_GT(d.twist, 0.0);
-  ASSERT_GT(d.normal, 0.0);
+  tsupport::expect_every_channel_dissipates(sys, 600);
   compare_with_reference(sys, 600);
 }
 
-// A periodic cell at its first image contact, every monomer wrapped into [0, L)^3, with the
-// relaxation damping on: contacts through the faces, moving boundaries, the damping channel.
-System damped_periodic_cell() {
-  const auto& mc = tsupport::ice_constants();
-  Aggregate cell = make_initial_cell(tsupport::clean_bcca(7, 5, tsupport::equilibrium_bond(), 3.0), mc.r1);
-  cell.box.L = first_image_contact_side(cell, mc.r1);
-  const double side = cell.box.L;
-  std::transform(cell.particles.x.begin(), cell.particles.x.end(), cell.particles.x.begin(), [side](Vec3 q) {
-    return Vec3{q.x - side * std::floor(q.x / side), q.y - side * std::floor(q.y / side), q.z - side * std::floor(q.z / side)};
-  });
-  ContactParams damped = tsupport::ice_params();
-  damped.damping = 0.01;
-  return make_system(std::move(cell), damped, 0.1);
-}
-
 TEST(CudaStepper, PeriodicDampedCompressionBitForBitWithTheReference) {
-  compare_with_reference(damped_periodic_cell(), 1200, 2e-3 * 0.1);
+  DUSTAGG_SKIP_WITHOUT_GPU();
+  compare_with_reference(tsupport::damped_periodic_cell_at_first_image(), 1200, 2e-3 * 0.1);
 }
 
 TEST(CudaStepper, AcrossTheContactSortAndTwiceTheSameBits) {
+  DUSTAGG_SKIP_WITHOUT_GPU();
   // run(n) with n past System::kContactSortInterval: the table re-sorted on the device as the
   // reference does; a second GPU run from the same state gives the same bits (no float atomics).
   const System sys = bench_collision(300, 40.0);
@@ -106,6 +57,7 @@ TEST(CudaStepper, AcrossTheContactSortAndTwiceTheSameBits) {
 }
 
 TEST(CudaStepper, FullAdjacencyRowsGrowAndKeepTheBits) {
+  DUSTAGG_SKIP_WITHOUT_GPU();
   // Rows started at 2 contacts a monomer must grow (and the step redo its rows), never drop one.
   const System sys = bench_collision(300, 40.0);
   CudaStepper narrow(sys, 2), wide(sys);
@@ -134,6 +86,7 @@ FieldDifference compare_field(std::span<const Vec3> a, std::span<const Vec3> b) 
 }
 
 TEST(CudaStepper, BenchCollisionForcesAndTorquesOverTheFirst100Steps) {
+  DUSTAGG_SKIP_WITHOUT_GPU();
   System cpu = bench_collision(5000, 10.0);
   CudaStepper gpu(cpu);
   std::size_t bit_equal = 0, compared = 0;
@@ -163,6 +116,7 @@ TEST(CudaStepper, BenchCollisionForcesAndTorquesOverTheFirst100Steps) {
 // to ~1e-4 of K_ini on this collision (bench energy_error_rel), and per-channel fractions of
 // independent chaotic realisations of one collision differ by less than 1e-3 at these sizes.
 TEST(CudaStepper, BenchCollisionAfter2e4StepsOutcomeAndEnergyChannels) {
+  DUSTAGG_SKIP_WITHOUT_GPU();
   System cpu = bench_collision(5000, 10.0);
   const EnergyBooks e0 = cpu.energy();
   const double K = e0.kinetic();

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "dustagg/engine/host_kernel_stepper.hpp"
 #include "dustagg/engine/system.hpp"
 #include "dustagg/io/input_error.hpp"
 #if defined(DUSTAGG_HAVE_CUDA)
@@ -11,7 +12,26 @@
 
 namespace dustagg {
 
-std::string_view to_string(Device d) { return d == Device::gpu ? "gpu" : "cpu"; }
+std::string_view to_string(Device d) {
+  switch (d) {
+    case Device::gpu: return "gpu";
+    case Device::host_kernels: return "host-kernels";
+    case Device::cpu: break;
+  }
+  return "cpu";
+}
+
+std::vector<std::string> device_names() {
+  std::vector<std::string> out;
+  for (const Device d : {Device::cpu, Device::gpu, Device::host_kernels}) out.emplace_back(to_string(d));
+  return out;
+}
+
+Device device_from_name(std::string_view name) {
+  for (const Device d : {Device::cpu, Device::gpu, Device::host_kernels})
+    if (to_string(d) == name) return d;
+  throw std::invalid_argument("no device named " + std::string(name));
+}
 
 bool build_has_cuda() {
 #if defined(DUSTAGG_HAVE_CUDA)
@@ -23,6 +43,7 @@ bool build_has_cuda() {
 
 std::unique_ptr<Stepper> make_stepper(System&& sys, Device device) {
   if (device == Device::cpu) return std::make_unique<System>(std::move(sys));
+  if (device == Device::host_kernels) return std::make_unique<HostKernelStepper>(sys);
 #if defined(DUSTAGG_HAVE_CUDA)
   return std::make_unique<CudaStepper>(sys);
 #else
@@ -31,7 +52,7 @@ std::unique_ptr<Stepper> make_stepper(System&& sys, Device device) {
 }
 
 void require_device(Device device) {
-  if (device == Device::cpu) return;
+  if (device != Device::gpu) return;
 #if defined(DUSTAGG_HAVE_CUDA)
   if (const std::string problem = cuda_device_problem(); !problem.empty()) throw InputError("--device gpu", problem);
 #else
@@ -53,7 +74,9 @@ std::string device_description(const Stepper& s) {
 #if defined(DUSTAGG_HAVE_CUDA)
   if (const auto* gpu = dynamic_cast<const CudaStepper*>(&s)) return gpu->device_name();
 #endif
-  return s.backend() == "cpu" ? "CPU (OpenMP)" : std::string(s.backend());
+  if (s.backend() == "cpu") return "CPU (OpenMP)";
+  if (s.backend() == "host-kernels") return "CPU (OpenMP, the GPU path's kernels)";
+  return std::string(s.backend());
 }
 
 }  // namespace dustagg

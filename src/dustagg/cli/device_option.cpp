@@ -7,9 +7,9 @@ namespace dustagg::cli {
 namespace {
 CLI::Option* register_option(CLI::App* cmd, std::string& target) {
   return cmd->add_option("--device", target,
-                         build_has_cuda() ? "where the steps run: cpu (OpenMP engine) or gpu (CUDA backend)"
-                                          : "where the steps run: cpu (this build has no CUDA backend for gpu)")
-      ->check(CLI::IsMember({"cpu", "gpu"}))
+                         build_has_cuda() ? "where the steps run: cpu (OpenMP engine), gpu (CUDA backend) or host-kernels (the GPU path's kernels on the CPU)"
+                                          : "where the steps run: cpu (OpenMP engine) or host-kernels (the GPU path's kernels on the CPU; this build has no CUDA backend for gpu)")
+      ->check(CLI::IsMember(device_names()))
       ->capture_default_str();
 }
 }  // namespace

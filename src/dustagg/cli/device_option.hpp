@@ -1,5 +1,5 @@
 #pragma once
-// --device cpu|gpu: the one definition of the option for every command that steps a state.
+// --device cpu|gpu|host-kernels: the one definition of the option for every command that steps a state.
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
@@ -10,7 +10,7 @@ namespace dustagg::cli {
 
 struct DeviceChoice {
   std::string name = "cpu";
-  Device device() const { return name == "gpu" ? Device::gpu : Device::cpu; }
+  Device device() const { return device_from_name(name); }
 };
 
 // Adds --device to cmd; the choice is read in the command's callback.

@@ -11,6 +11,7 @@
 #include "dustagg/engine/observables.hpp"
 #include "dustagg/engine/neighbor_list.hpp"
 #include "dustagg/engine/particles.hpp"
+#include "dustagg/engine/step_stages.hpp"
 #include "dustagg/engine/stepper.hpp"
 #include "dustagg/engine/team_governor.hpp"
 #include "dustagg/engine/timers.hpp"
@@ -109,7 +110,7 @@ class System final : public Stepper {
   void sort_contacts();
   bool contacts_sorted() const;
   // step() restores that order every this many steps (when it was lost).
-  static constexpr int64_t kContactSortInterval = 1000;
+  static constexpr int64_t kContactSortInterval = stage::kContactSortInterval;
 
   // Counters of the current run, for the bench and its timing breakdown.
   struct Counters {

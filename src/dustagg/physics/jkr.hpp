@@ -21,8 +21,10 @@ struct ScalarConstants {
   double delta0, inv_delta0, cbrt6, uw_at_touch, x_break, y_break;
 };
 #if defined(__CUDACC__)
-// One copy per CUDA translation unit (internal linkage).
-static __device__ ScalarConstants g_device_scalars;
+// One copy on the device for the whole program (defined in cuda/jkr_device.cu, the CUDA library
+// built with separable compilation), so that every kernel of every CUDA file reads what
+// upload_device_constants() put there.
+extern __device__ ScalarConstants g_device_scalars;
 #endif
 
 
@@ -119,8 +121,10 @@ inline const InverseTable kInverse = make_inverse_table();
 }  // namespace detail
 
 #if defined(__CUDACC__)
-// The device's copy of the table (cuda/ fills it, with g_device_scalars, before its first kernel).
-static __device__ detail::InverseTable g_device_inverse;
+// The device's copy of the table (cuda/jkr_device.cu).
+extern __device__ detail::InverseTable g_device_inverse;
+// Copies the host's constants and table to the device (before the first kernel that reads them).
+void upload_device_constants();
 #endif
 inline ScalarConstants scalar_constants_from_host() {
   return {kDelta0, kInvDelta0, kCbrt6, kUWAtTouch, detail::kXBreak, detail::kYBreak};
