@@ -3,6 +3,12 @@
 // on the host's execution space in every CI run. The scenarios of tests/gpu against the reference
 // stepper bit for bit, at 1 and 2 threads (every loop on the team) and twice over; the CPU engine
 // on the bench collision; a step that fails part way leaves the stepper unusable, its view whole.
+// GCC 12's basic-block (SLP) vectoriser forms fused multiply-add-subtracts (vfmaddsub) from the
+// stages' cross products despite -ffp-contract=off, which changes their last bits: off in every
+// file that computes the step's stages (engine/step_stages.hpp), as in the engine's own passes.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("no-tree-slp-vectorize")
+#endif
 #include <gtest/gtest.h>
 #include <omp.h>
 

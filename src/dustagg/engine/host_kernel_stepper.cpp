@@ -1,3 +1,9 @@
+// GCC 12's basic-block (SLP) vectoriser forms fused multiply-add-subtracts (vfmaddsub) from the
+// stages' cross products despite -ffp-contract=off, which changes their last bits: off in every
+// file that computes the step's stages (engine/step_stages.hpp), as in the engine's own passes.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC optimize("no-tree-slp-vectorize")
+#endif
 #include "dustagg/engine/host_kernel_stepper.hpp"
 
 #include "dustagg/engine/host_space.hpp"

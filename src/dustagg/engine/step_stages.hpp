@@ -4,7 +4,10 @@
 // runs the very same definitions on the GPU (cuda/) and on the host (--device host-kernels). This
 // header includes nothing of CUDA: under a C++ compiler DUSTAGG_HD is empty. The operations and
 // their order are those of the reference stepper (engine/reference_stepper.cpp), which is the
-// specification every backend is checked against bit for bit.
+// specification every backend is checked against bit for bit. A file that computes them with
+// GCC turns its basic-block vectoriser off (#pragma GCC optimize("no-tree-slp-vectorize") before
+// its includes, as engine/reference_stepper.cpp): GCC 12 fuses their cross products into
+// multiply-add-subtracts despite -ffp-contract=off.
 #include <cmath>
 #include <cstdint>
 
