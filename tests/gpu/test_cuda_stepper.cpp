@@ -17,6 +17,7 @@
 #include "dustagg/backend/stepper_state.hpp"
 #include "dustagg/collide/outcome.hpp"
 #include "dustagg/cuda/cuda_stepper.hpp"
+#include "dustagg/engine/host_kernel_stepper.hpp"
 #include "gpu_available.hpp"
 
 namespace {
@@ -67,6 +68,21 @@ TEST(CudaStepper, FullAdjacencyRowsGrowAndKeepTheBits) {
   EXPECT_GE(narrow.adjacency_width(), 4);
   EXPECT_EQ(wide.adjacency_regrowths(), 0);
   tsupport::expect_same_state(narrow, wide);
+}
+
+TEST(CudaStepper, TheHostKernelsGiveTheDevicesBits) {
+  DUSTAGG_SKIP_WITHOUT_GPU();
+  // The same orchestration and functors on the host's space (tests/kernels runs it in every CI
+  // run): the device's bits, step by step, on the fast collision.
+  const System sys = bench_collision(300, 40.0);
+  CudaStepper gpu(sys);
+  HostKernelStepper host(sys);
+  for (int k = 1; k <= 600; ++k) {
+    gpu.run(1);
+    host.run(1);
+    tsupport::expect_same_state(gpu, host);
+    ASSERT_FALSE(::testing::Test::HasFailure()) << "first difference at step " << k;
+  }
 }
 
 // Largest relative difference of two vector fields, |a - b| / max(|a|, |b|) per particle (pairs
