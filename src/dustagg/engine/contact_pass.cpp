@@ -89,7 +89,7 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
   using jkr::detail::InverseTable;
   const double kBelowTMax = std::nextafter(InverseTable::kTMax, 0.0);
   const ContactParams& p = params_;
-  const double break_d = 2 * p.r1 - p.delta_break, two_r1 = 2 * p.r1;
+  const double break_d = Law::break_distance(p), two_r1 = 2 * p.r1;
   const Vec3* x = particles_.x.data();
   const Vec3* w = particles_.omega.data();
   const Vec3* torque = particles_.torque.data();  // M^n, for the predicted spins
@@ -212,8 +212,7 @@ void System::evaluate_range(std::size_t lo, std::size_t hi, double dt_twist, Thr
           if constexpr (kDamping) {
             k.v_rel_half = box.relative_velocity(vh[i], vh[j], shift[c]);
           }
-          const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
-          l = Law::template full<kDamping>(p, g, blk.inv_d[b], fn, k, dt_twist, st, dis[c]);
+          l = Law::template full<kDamping>(p, g, blk.inv_d[b], Law::normal_force(g.delta), k, dt_twist, st, dis[c]);
         } else {
           if constexpr (!kDamping) continue;  // (damp is false then)
           l = {blk.f1.get(b), blk.t1.get(b), blk.t2.get(b)};

@@ -37,8 +37,7 @@ ContactLoad System::evaluate_new(const Candidate& cand, double dt_twist, Contact
   k.dw_old = w[cand.i] - w[cand.j];
   k.dw_pred = (w[cand.i] + spin_m * m0[cand.i]) - (w[cand.j] + spin_m * m0[cand.j]);
   k.v_rel_half = box_.relative_velocity(particles_.v[cand.i], particles_.v[cand.j], cand.s);
-  const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
-  return ContactLaw::full<true>(params_, g, 1.0 / g.d, fn, k, dt_twist, s, dis);
+  return ContactLaw::full<true>(params_, g, 1.0 / g.d, ContactLaw::normal_force(g.delta), k, dt_twist, s, dis);
 }
 
 // Creation (canonical order) and removal of contacts found in the contact phase; serial, O(events).

@@ -70,8 +70,7 @@ ContactLoad current_load(const Stepper& s, std::size_t c) {
   ContactKinematics k;
   k.r12 = r12;
   k.v_rel_half = box.relative_velocity(p.v[i], p.v[j], sh);
-  const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
-  return ContactLaw::full<true>(s.params(), g, 1.0 / g.d, fn, k, 0.0, st, dis);
+  return ContactLaw::full<true>(s.params(), g, 1.0 / g.d, ContactLaw::normal_force(g.delta), k, 0.0, st, dis);
 }
 
 double virial_pressure(const Stepper& s) {

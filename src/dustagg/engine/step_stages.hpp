@@ -38,7 +38,7 @@ struct StepConstants {
     sc.spin_c = sc.hdt * (1.0 / p.I1);
     sc.spin_m = dt / p.I1;
     sc.rot_m = 0.5 * dt * dt * (1.0 / p.I1);
-    sc.break_d = 2 * p.r1 - p.delta_break;
+    sc.break_d = ContactLaw::break_distance(p);
     sc.touch2 = touch_distance2(p.r1);
     return sc;
   }

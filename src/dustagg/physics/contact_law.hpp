@@ -101,6 +101,15 @@ struct WadaContactLaw {
     return {fn * nc + f_s, (-ksr) * cross(n1, zeta) + mr + mt, ksr * cross(n2, zeta) - mr - mt};
   }
 
+  // The JKR normal force F_n(delta) (docs/physics.md 2.1; positive repulsive): the fn that
+  // elastic() and full() take (the engine computes it for a block of lanes at a time with the same
+  // table, engine/lane_jkr.hpp).
+  DUSTAGG_HD static double normal_force(double delta) { return jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(delta)); }
+  // The centre distance beyond which a contact breaks (overlap below delta_break, docs/physics.md
+  // 2.2), and the test itself.
+  DUSTAGG_HD static double break_distance(const ContactParams& p) { return 2 * p.r1 - p.delta_break; }
+  DUSTAGG_HD static bool breaks(const ContactParams& p, double d) { return d > break_distance(p); }
+
   // Whether a contact needs the full path this step: its sliding or rolling displacement or its
   // (advanced) twist angle beyond the threshold (docs/physics.md 2.5-2.7).
   [[gnu::always_inline]] DUSTAGG_HD static bool beyond_elastic(const ContactParams& p, const Vec3& zeta, const Vec3& xi, double phi) {
@@ -180,14 +189,13 @@ struct WadaContactLaw {
   }
 };
 
-// The law the engine runs (a variant is another type with the same four members).
+// The law the engine runs (a variant is another type with the same members).
 using ContactLaw = WadaContactLaw;
 
 // One contact through the full path of the law, with the JKR force from its overlap.
 DUSTAGG_HD inline ContactLoad evaluate_contact(const ContactParams& p, const ContactGeometry& g, const ContactKinematics& k,
                                     double dt, ContactState& s, ChannelEnergy& dissipated) {
-  const double fn = jkr::force_of_sqrt_alpha(jkr::sqrt_alpha_of_delta(g.delta));
-  return ContactLaw::full<true>(p, g, 1.0 / g.d, fn, k, dt, s, dissipated);
+  return ContactLaw::full<true>(p, g, 1.0 / g.d, ContactLaw::normal_force(g.delta), k, dt, s, dissipated);
 }
 
 }  // namespace dustagg
