@@ -8,8 +8,10 @@ namespace {
 CLI::Option* register_option(CLI::App* cmd, std::string& target) {
   // One text for every build, so that docs/reference/commands.md is the same for all (a build
   // without the CUDA backend refuses gpu when it is asked for, below).
-  return cmd->add_option("--device", target, "where the steps run: cpu (OpenMP engine) or gpu (CUDA backend, where built)")
-      ->check(CLI::IsMember({"cpu", "gpu"}))
+  return cmd->add_option("--device", target,
+                         "where the steps run: cpu (OpenMP engine), gpu (CUDA backend, where built) or host-kernels "
+                         "(the GPU path's kernels on the CPU, for checking them)")
+      ->check(CLI::IsMember(device_names()))
       ->capture_default_str();
 }
 }  // namespace
