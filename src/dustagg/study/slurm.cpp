@@ -26,7 +26,7 @@ std::string write_slurm_scripts(const StudySpec& spec, const std::string& dir, c
         "#SBATCH --time={}\n#SBATCH --output={}/logs/slurm-{}-%a.out\n",
         spec.name, name, n - 1, opt.cpus, opt.time, dir, name);
     if (!opt.partition.empty()) s += "#SBATCH --partition=" + opt.partition + "\n";
-    const bool on_gpu = opt.device != "cpu" && st != Stage::Bcca;
+    const bool on_gpu = opt.device == "gpu" && st != Stage::Bcca;  // host-kernels runs on the CPUs
     if (on_gpu) s += "#SBATCH --gres=gpu:1\n";
     s += fmt::format("export OMP_NUM_THREADS=${{SLURM_CPUS_PER_TASK:-{}}}\n"
                      "# Finished tasks are skipped; an interrupted one resumes from its checkpoint.\n"
