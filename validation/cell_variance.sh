@@ -26,7 +26,7 @@ if [[ $1 == --reduced-campaign ]]; then
   python3 - "$out" <<'EOF'
 import json, os, sys
 out = sys.argv[1]
-# docs/sensitivity.md, "Continued (2026-12-17, session 9)": outcomes per sample 1-4 (S stick, B bounce).
+# docs/records/2026-12-17-sensitivity-reduced-campaign.md, "Continued (2026-12-17, session 9)": outcomes per sample 1-4 (S stick, B bounce).
 table = {10.0: {16: "SSSS", 20: "SSSB", 25: "SSBB", 30: "BBSB"},
          7.9621: {16: "SBSS", 20: "SSBB", 25: "BSBB", 30: "BBSB"}}
 monomers = {16: 2046, 20: 3996, 25: 7810, 30: 13500}  # midpoints of the monomer counts tabulated there
