@@ -4,9 +4,10 @@ DEB_PACKAGES := build-essential cmake pkg-config git libcli11-dev libtomlplusplu
                 python3 python3-numpy python3-matplotlib \
                 libxxhash-dev zlib1g-dev python3-xxhash python3-vtk9 python3-dev pybind11-dev python3-pandas python3-pytest \
                 python3-gsd xvfb xauth util-linux chromium
-# The report's 3-D view (python/dustagg/report/web): three.js, esbuild (bundles it into one script
+# The report's 3-D view (web/, bundled into python/dustagg/report/web/dist): three.js, esbuild (bundles it into one script
 # that works from file://) and playwright-core (the browser test drives Debian's chromium), from npm.
-WEB := python/dustagg/report/web
+WEB := web
+VIEWER_BUNDLE := python/dustagg/report/web/dist/dustagg-viewer.js
 # Only for the validation tests (`make validation`): a one-node Slurm cluster (tests/validation/slurm_cluster.sh),
 # and ParaView's pvbatch (tests/validation/paraview_frames.sh), 440 MB with its Qt and codecs, which
 # `make test` does not need. Its Python modules (python3-paraview) conflict with python3-vtk9 (both ship
@@ -24,10 +25,10 @@ JOBS ?= 2
 
 all: build
 
-deps: $(WEB)/dist/dustagg-viewer.js
+deps: $(VIEWER_BUNDLE)
 	@./tools/ensure_deps.sh $(DEB_PACKAGES)
 
-$(WEB)/dist/dustagg-viewer.js: $(WEB)/package-lock.json $(WEB)/src/viewer.js
+$(VIEWER_BUNDLE): $(WEB)/package-lock.json $(WEB)/src/viewer.js
 	@command -v npm >/dev/null || ./tools/ensure_deps.sh nodejs npm
 	@cd $(WEB) && npm ci --no-audit --no-fund --loglevel=error && npm run --silent build >/dev/null
 

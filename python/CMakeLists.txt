@@ -12,7 +12,7 @@ foreach(rel ${_py_sources} dustagg_io.py)
                      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${rel})
   list(APPEND _py_outputs ${DUSTAGG_PYTHON_OUT}/${rel})
 endforeach()
-# The report's 3-D viewer, bundled by `make deps` (npm; python/dustagg/report/web) before CMake
+# The report's 3-D viewer, bundled from web/ by `make deps` (npm) before CMake
 # configures: copied beside the package's report modules, which look for it there. Without it the
 # report says "No 3-D view" and still completes.
 set(_viewer_bundle dustagg/report/web/dist/dustagg-viewer.js)

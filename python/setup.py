@@ -58,7 +58,7 @@ setup(
     version=project_version(),
     packages=["dustagg", "dustagg.report"],
     py_modules=["dustagg_io"],
-    # The 3-D view's script, built by `make deps` (npm in python/dustagg/report/web).
+    # The 3-D view's script, built by `make deps` (npm in web/).
     package_data={"dustagg.report": ["web/dist/*.js"]},
     ext_modules=[Extension("dustagg._core", sources=[])],
     cmdclass={"build_ext": CMakeBuild},

@@ -85,7 +85,7 @@ def test_viewer_colours_each_snapshot_by_its_own_dissipation(tmp_path):
     (tmp_path / "report").mkdir()
     view = viewer.write(str(tmp_path / "report"), run, "fake")
     (tmp_path / "index.html").write_text(f"<!DOCTYPE html><html><body>{view}</body></html>")
-    script = os.path.join(os.environ["DUSTAGG_SOURCE_DIR"], "python", "dustagg", "report", "web", "test", "screenshots.mjs")
+    script = os.path.join(os.environ["DUSTAGG_SOURCE_DIR"], "web", "test", "screenshots.mjs")
     p = subprocess.run(["node", script, str(tmp_path / "index.html"), str(tmp_path)], capture_output=True, text=True,
                        timeout=240)
     assert p.returncode == 0, p.stderr[-2000:]

@@ -64,7 +64,7 @@ def test_report_3d_view_draws_and_moves(study, page, tmp_path):
     slider (the keyboard's End) or colouring by dissipation changes the picture."""
     import matplotlib.image
     assert "<div id='collision-3d'" in page
-    script = os.path.join(os.environ["DUSTAGG_SOURCE_DIR"], "python", "dustagg", "report", "web", "test", "screenshots.mjs")
+    script = os.path.join(os.environ["DUSTAGG_SOURCE_DIR"], "web", "test", "screenshots.mjs")
     p = subprocess.run(["node", script, os.path.join(study.path, "index.html"), str(tmp_path)], capture_output=True,
                        text=True, timeout=240)
     assert p.returncode == 0, p.stderr[-2000:]

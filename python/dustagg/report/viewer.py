@@ -98,7 +98,7 @@ def write(out, run, title):
     HTML that shows the view (a container and the two scripts, relative to index.html's folder,
     which is out's parent). Raises ViewerUnavailable when the script is not built."""
     if not os.path.isfile(BUNDLE):
-        raise ViewerUnavailable(f"{BUNDLE} is missing: `make deps` builds it (npm in {WEB})")
+        raise ViewerUnavailable(f"{BUNDLE} is missing: `make deps` builds it (npm in web/ of the source tree)")
     data = collision_data(run, title)
     path = os.path.join(out, DATA_NAME)
     with open(path + ".tmp", "w") as f:
