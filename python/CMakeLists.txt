@@ -56,10 +56,13 @@ set_target_properties(dustagg_python_core PROPERTIES OUTPUT_NAME _core
 add_dependencies(dustagg_python_core dustagg_python)
 
 if(DUSTAGG_BUILD_TESTS)
-  # pytest over tests/python (the package from build/python, the program from build/bin).
+  # pytest over tests/python (the package from build/python, the program from build/bin). Its
+  # temporary folder is the build's own: pytest prunes the numbered ones under /tmp, so a second
+  # pytest running at the same time (another checkout's) could delete this one's fixtures.
   add_test(NAME python.pytest
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${DUSTAGG_PYTHON_OUT} DUSTAGG_BIN=$<TARGET_FILE:dustagg>
                    DUSTAGG_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-                   /usr/bin/python3 -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python)
+                   /usr/bin/python3 -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_BINARY_DIR}/pytest-tmp
+                   ${PROJECT_SOURCE_DIR}/tests/python)
   set_tests_properties(python.pytest PROPERTIES LABELS integration TIMEOUT 600)
 endif()
