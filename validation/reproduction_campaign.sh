@@ -21,8 +21,8 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 bin=${BIN:-$here/build/bin/dustagg}
 study=${1:-$here/studies/reproduction_phi05.toml}
-dir=${2:-$here/out/reproduction_phi05}
-data=${3:-$here/data/reproduction_phi05}
+dir=$(realpath -m "${2:-$here/out/reproduction_phi05}")
+data=$(realpath -m "${3:-$here/data/reproduction_phi05}")  # absolute: the copy runs from inside DIR
 jobs=${JOBS:-2}
 nice_level=${NICE:-19}
 [[ $study == -h || $study == --help ]] && { sed -n '2,19p' "$0"; exit 0; }
