@@ -29,6 +29,7 @@
 #include "dustagg/study/study_file.hpp"
 #include "dustagg/study/tasks.hpp"
 #include "dustagg/study/thresholds.hpp"
+#include "small_study_file.hpp"
 
 using namespace dustagg;
 using namespace dustagg::study;
@@ -267,31 +268,11 @@ TEST(RandomCell, RecoversABetweenCellScatterAndFindsNoneWhereThereIsNone) {
 // ---- The planner: cuts and the design's tasks ----------------------------------------------
 
 namespace {
-const char* kStudy = R"(
-[study]
-name = "cuts"
-seed = 5
-samples = 2
-bcca_monomers = 256
-material_preset = "ice"
-[grid]
-filling_factors = [0.5]
-velocities_m_per_s = [2.0, 12.0]
-[grid.radii_r1]
-"0.5" = [5, 6]
-[preparation]
-strain_rate = 1e-3
-relax_fast = true
-[collision]
-end_coefficient = 200
-)";
 std::string write_study(const std::string& name, const std::string& grid_extra, const std::string& extra = "") {
-  std::string text = kStudy;
+  std::string text = test::small_study_text("cuts", 5);
   const std::string at = "[grid]\n";
   text.insert(text.find(at) + at.size(), grid_extra);
-  const fs::path p = fs::temp_directory_path() / ("dustagg_cuts_" + std::to_string(::getpid()) + "_" + name + ".toml");
-  std::ofstream(p) << text << extra;
-  return p.string();
+  return test::write_small_study("cuts", name, text + extra);
 }
 std::map<std::string, std::string> requests_by_id(const std::vector<StudyTask>& tasks) {
   std::map<std::string, std::string> m;

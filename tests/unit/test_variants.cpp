@@ -16,35 +16,15 @@
 #include "dustagg/io/input_error.hpp"
 #include "dustagg/study/study_file.hpp"
 #include "dustagg/study/tasks.hpp"
+#include "small_study_file.hpp"
 
 using namespace dustagg;
 namespace fs = std::filesystem;
 
 namespace {
 
-const char* kBase = R"(
-[study]
-name = "variants"
-seed = 3
-samples = 2
-bcca_monomers = 256
-material_preset = "ice"
-[grid]
-filling_factors = [0.5]
-velocities_m_per_s = [2.0, 12.0]
-[grid.radii_r1]
-"0.5" = [5, 6]
-[preparation]
-strain_rate = 1e-3
-relax_fast = true
-[collision]
-end_coefficient = 200
-)";
-
 std::string write_study(const std::string& name, const std::string& extra) {
-  const fs::path p = fs::temp_directory_path() / ("dustagg_variants_" + std::to_string(::getpid()) + "_" + name + ".toml");
-  std::ofstream(p) << kBase << extra;
-  return p.string();
+  return test::write_small_study("variants", name, test::small_study_text("variants", 3) + extra);
 }
 
 // Flattened JSON: "a.b.c" -> value text.
